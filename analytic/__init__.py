@@ -1,0 +1,26 @@
+"""The paper's Section 2 method: Kirchhoff rods on the coiling cylinder give the lanyard tension F_L.
+
+Public API::
+
+    from analytic import load_preset, solve
+    design = load_preset("sss1")
+    result = solve(design)            # default options, see analytic.options
+    result.lanyard_tension_N
+
+This package does not import Exudyn.
+"""
+
+from analytic.design import MastDesign, load_toml, save_toml
+from analytic.errors import DesignError, MastError, NoRootError, SolverError
+from analytic.presets import load_preset
+
+__all__ = ["MastDesign", "load_preset", "load_toml", "save_toml", "DesignError", "MastError",
+           "SolverError", "NoRootError"]
+
+try:  # the solver lands in its own modules; keep the package importable while it is built
+    from analytic.solver import solve  # noqa: F401
+    from analytic.options import SolverOptions  # noqa: F401
+
+    __all__ += ["solve", "SolverOptions"]
+except ImportError:  # pragma: no cover
+    pass

@@ -1,0 +1,42 @@
+"""SSS-1 coilable mast (Beihang University microsatellite, launched 14 October 2021).
+
+Source: "An Iterative Determination Method of an Axial Deployment Force of a Lanyard-Deployed Coilable
+Mast in Local Coil Mode", Table 1 (technical parameters) and Sections 1-2. Values the paper does not give
+are marked ASSUMPTION with the reason for the chosen value; change them with ``--set`` or a TOML file.
+"""
+
+from analytic.design import MastDesign
+
+#: value and source of every field; the source is printed by ``exudyn-mast solve --show-design``.
+PARAMETERS: dict[str, tuple[object, str]] = {
+    "name": ("SSS-1", "paper Section 1"),
+    "coil_radius_m": (0.075, "paper Table 1: coiling radius R = 75 mm"),
+    "longeron_radius_m": (1.0e-3, "paper Table 1: radius of longeron 1 mm"),
+    "batten_radius_m": (0.65e-3, "paper Table 1: radius of batten 0.65 mm"),
+    "batten_pitch_m": (0.095, "paper Table 1: batten pitch length t = 95 mm"),
+    "coiled_hinge_height_m": (3.0e-3, "paper Table 1: height between hinges (coiled zone) h1 = 3 mm"),
+    "longeron_youngs_modulus_Pa": (83e9, "paper Table 1: Ti-Ni alloy, 83 GPa"),
+    "longeron_poisson_ratio": (0.31, "paper Table 1: Ti-Ni alloy, 0.31"),
+    "longeron_density_kg_per_m3": (6450.0, "ASSUMPTION: handbook density of NiTi (about 6450 kg/m^3)"),
+    "batten_youngs_modulus_Pa": (83e9, "paper Table 1: Ti-Ni alloy, 83 GPa"),
+    "batten_poisson_ratio": (0.31, "paper Table 1: Ti-Ni alloy, 0.31"),
+    "batten_density_kg_per_m3": (6450.0, "ASSUMPTION: handbook density of NiTi (about 6450 kg/m^3)"),
+    "hinge_youngs_modulus_Pa": (70.6e9, "paper Table 1: aluminium alloy, 70.6 GPa"),
+    "hinge_poisson_ratio": (0.33, "paper Table 1: aluminium alloy, 0.33"),
+    "hinge_density_kg_per_m3": (2700.0, "ASSUMPTION: handbook density of aluminium alloy"),
+    "hinge_width_m": (8.0e-3, "ASSUMPTION: hinge block 8 mm x 8 mm x h1, read off the photographs"),
+    "hinge_depth_m": (8.0e-3, "ASSUMPTION: hinge block 8 mm x 8 mm x h1, read off the photographs"),
+    "diagonal_diameter_m": (0.3e-3, "ASSUMPTION: typical aramid diagonal cord of small masts"),
+    "diagonal_youngs_modulus_Pa": (112e9, "ASSUMPTION: aramid (Kevlar 49) fibre modulus"),
+    "diagonal_density_kg_per_m3": (1440.0, "ASSUMPTION: aramid (Kevlar 49) density"),
+    "diagonal_pretension_N": (0.0, "ASSUMPTION: diagonals just taut in the deployed zone"),
+    "top_plate_mass_kg": (0.05, "ASSUMPTION: small aluminium plate; the paper gives 0.8 kg for the whole mast"),
+    "number_of_bays": (21, "paper Section 1: about 2 m long with t = 95 mm"),
+    "transition_segments": (4, "paper Section 2.1: about 4 segments in the transition zone"),
+    "theta_deploy_deg": (0.0, "paper Section 2.1: theta_deploy = 0 deg"),
+}
+
+
+def design() -> MastDesign:
+    """The SSS-1 mast of Table 1."""
+    return MastDesign(**{name: value for name, (value, _) in PARAMETERS.items()})

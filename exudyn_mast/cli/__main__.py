@@ -1,0 +1,5 @@
+import sys
+
+from exudyn_mast.cli import main
+
+sys.exit(main())
