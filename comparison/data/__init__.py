@@ -1,0 +1,1 @@
+"""Data files of the comparison: the paper's reported figures (``paper_table2.json``)."""

@@ -1,0 +1,120 @@
+"""Figures of the comparison, drawn with matplotlib's Agg canvas (no screen, no pyplot state).
+
+- :func:`force_figure`, like Figure 20: lanyard tension against time with phases A, B, C shaded, the
+  numerical F_L as lines, the paper's phase-B ranges (Table 2) as bands over phase B, and the energy bound
+  (strain energy released per bay / travel per bay t - h1) as a line.
+- :func:`profile_figure`, like Figures 17(a)/18: helical angle against arc length over the transition zone
+  (s = 0 at the coiled end), the analytic profile beside the simulation's phase-B profile, with the
+  linear initial assumption of Eq. (6).
+
+Every artist carries a ``gid`` so that tests and readers can find it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from analytic.design import MastDesign
+from comparison.paper_data import PaperTable2
+from comparison.results_reader import SimulationResults
+from comparison.table import Table2
+
+PHASE_COLOURS = {"A": "#f2d7d5", "B": "#d5f5e3", "C": "#d6eaf8"}
+BAND_COLOURS = {"paper_simulation": "tab:orange", "paper_test": "tab:purple"}
+
+
+def _new_figure(width_in: float = 9.0, height_in: float = 5.0) -> tuple[Figure, object]:
+    fig = Figure(figsize=(width_in, height_in), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig, fig.add_subplot()
+
+
+def _shade_phases(ax, sim: SimulationResults) -> None:
+    t0, t1 = float(sim.time_s[0]), float(sim.time_s[-1])
+    spans = {"A": (t0, sim.phase_a_end_s), "B": (sim.phase_a_end_s, sim.phase_c_start_s),
+             "C": (sim.phase_c_start_s, t1)}
+    for phase, (a, b) in spans.items():
+        if b > a:
+            ax.axvspan(a, b, color=PHASE_COLOURS[phase], alpha=0.6, zorder=0, lw=0, label=f"phase {phase}",
+                       gid=f"phase_{phase}")
+
+
+def force_figure(sim: SimulationResults, table: Table2, paper: PaperTable2, energy_bound_N: float) -> Figure:
+    """Lanyard tension against time (like Figure 20) with numerical lines, paper bands and energy bound."""
+    fig, ax = _new_figure(9.0, 6.5)
+    _shade_phases(ax, sim)
+    a, c = sim.phase_a_end_s, sim.phase_c_start_s
+    for row_id, colour in BAND_COLOURS.items():
+        r = paper.row(row_id)
+        ax.fill_between([a, c], r.range_min_N, r.range_max_N, color=colour, alpha=0.18, zorder=1,
+                        label=f"paper {r.method.lower()}, phase-B range {r.range_min_N:g}-{r.range_max_N:g} N",
+                        gid=f"{row_id}_band")
+    ax.plot(sim.time_s, sim.lanyard_tension_N, color="tab:blue", lw=0.8, zorder=3,
+            label=f"this project: Exudyn simulation ({sim.tension_file})", gid="simulation_tension")
+    ax.plot([a, c], [sim.phase_b_mean_N] * 2, color="tab:blue", ls="--", lw=1.5, zorder=4,
+            label=f"this project: simulation phase-B mean {sim.phase_b_mean_N:.3f} N", gid="simulation_mean")
+    ax.axhline(paper.numerical.mean_N, color="black", ls=":", lw=1.5, zorder=4,
+               label=f"paper: numerical {paper.numerical.mean_N:g} N", gid="paper_numerical")
+    for i, row in enumerate(r for r in table.references if r.origin != "paper"):
+        ax.axhline(row.mean_N, color="tab:red", lw=1.8 - 0.4 * min(i, 2), ls="-" if i == 0 else "-.", zorder=4,
+                   label=f"this project: {row.method.lower()} F_L = {row.mean_N:.3f} N", gid=row.id)
+    ax.axhline(energy_bound_N, color="tab:green", lw=1.5, ls="--", zorder=4,
+               label=f"energy bound (strain energy per bay / (t - h1)) {energy_bound_N:.2f} N", gid="energy_bound")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("lanyard tension F_L (N)")
+    ax.set_title("Axial deployment force during deployment (like paper Figure 20)")
+    ax.set_xlim(float(sim.time_s[0]), float(sim.time_s[-1]))
+    ax.set_ylim(bottom=min(0.0, float(sim.lanyard_tension_N.min())), top=1.08 * max(
+        energy_bound_N, paper.row("paper_test").range_max_N or 0.0, float(sim.lanyard_tension_N.max())))
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), fontsize=7, ncol=2, framealpha=0.9)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def eq6_assumption_deg(design: MastDesign, s_m: np.ndarray) -> np.ndarray:
+    """Eq. (6) initial assumption: theta falls linearly from theta_coil over all but the last segment
+    (3t for the paper's 4 segments), then stays theta_deploy in the segment at the deployed end."""
+    ramp = (design.transition_segments - 1) * design.batten_pitch_m
+    frac = np.clip(s_m / ramp, 0.0, 1.0)
+    return design.theta_coil_deg + (design.theta_deploy_deg - design.theta_coil_deg) * frac
+
+
+def profile_figure(solution, sim: SimulationResults | None, design: MastDesign) -> Figure:
+    """Helical angle against arc length over the transition zone (like Figures 17(a) and 18)."""
+    fig, ax = _new_figure(8.0, 5.0)
+    s = np.asarray(solution.arc_length_m, dtype=float)
+    theta = np.degrees(np.asarray(solution.helical_angle_rad, dtype=float))
+    ax.plot(s, theta, color="tab:red", lw=2.0, label=f"this project: analytic, F_L = "
+            f"{solution.lanyard_tension_N:.3f} N", gid="analytic_profile")
+    hinges = np.asarray(solution.theta_at_hinges_deg, dtype=float)
+    ax.plot(np.arange(hinges.size) * design.batten_pitch_m, hinges, "o", color="tab:red", ms=5,
+            label="analytic: hinges (battens)", gid="analytic_hinges")
+    grid = np.linspace(0.0, design.transition_segments * design.batten_pitch_m, 200)
+    ax.plot(grid, eq6_assumption_deg(design, grid), color="red", ls=":", lw=1.2,
+            label="Eq. (6) initial assumption (linear)", gid="eq6_assumption")
+    if sim is not None:
+        order = np.argsort(sim.profile_arc_length_m, kind="stable")
+        ax.plot(sim.profile_arc_length_m[order], sim.profile_helical_angle_deg[order], ".-", color="tab:blue",
+                lw=0.8, ms=3, label="this project: Exudyn simulation, phase B", gid="simulation_profile")
+    for value, name in ((design.theta_coil_deg, "theta_coil"), (design.theta_deploy_deg, "theta_deploy")):
+        ax.axhline(value, color="grey", lw=0.8, ls="--", gid=name, label=f"{name} = {value:.2f} deg")
+    for k in range(design.transition_segments + 1):
+        ax.axvline(k * design.batten_pitch_m, color="grey", lw=0.5, alpha=0.5, gid=f"batten_{k}")
+    ax.set_xlabel("arc length s from the coiled end (m)")
+    ax.set_ylabel("helical angle theta (deg)")
+    ax.set_title("Helical angle over the transition zone (like paper Figures 17(a), 18)")
+    ax.legend(loc="upper right", fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def save(fig: Figure, path: str | Path, dpi: int = 120) -> Path:
+    """Write a figure as PNG through the Agg canvas; returns the path."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi, format="png")
+    return path

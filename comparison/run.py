@@ -1,0 +1,105 @@
+"""The Table 2 report end to end: pick the simulation results, solve the analytic F_L, build, draw, write.
+
+This is what ``exudyn-mast table2`` runs (:mod:`exudyn_mast.cli.table2` only parses the command line).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from analytic.design import MastDesign, to_dict
+from analytic.errors import MastError
+from analytic.presets import load_preset
+from comparison import figures
+from comparison.paper_data import load_paper_table2
+from comparison.report import Provenance, paper_check, simulation_extra, write_report
+from comparison.results_reader import SimulationResults, committed_run_folder, read_committed_run, read_results
+from comparison.table import Table2, build_table2, solve_numerical
+
+FIGURE_FILES = {
+    "force.png": "lanyard tension against time, phases A/B/C shaded, numerical F_L lines, paper phase-B "
+                 "bands, energy bound (like paper Figure 20)",
+    "profile.png": "helical angle against arc length over the transition zone, analytic beside the "
+                   "simulation's phase-B profile (like paper Figures 17(a) and 18)",
+}
+
+
+@dataclass(frozen=True)
+class SimulationChoice:
+    results: SimulationResults
+    how: str  # "committed run" | "--sim-results" | "--simulate PRESET"
+    is_default: bool
+
+
+@dataclass(frozen=True)
+class Table2Report:
+    table: Table2
+    provenance: Provenance
+    paths: dict[str, Path]
+    simulation: SimulationResults
+    solutions: list[Any]
+
+
+def simulate_preset(preset: str, out_dir: Path) -> SimulationResults:
+    """Run the Exudyn simulation of a preset (imported lazily), write it under ``out_dir`` and read it back."""
+    design = load_preset(preset)
+    try:
+        import exudyn_mast
+        simulate, config_class = exudyn_mast.simulate, exudyn_mast.SimulationConfig
+    except (ImportError, AttributeError) as exc:
+        raise MastError(f"--simulate {preset}: the Exudyn simulation is not available ({exc})") from None
+    result = simulate(design, config_class())
+    folder = Path(out_dir) / f"simulation_{preset}"
+    result.write(folder)
+    return read_results(folder)
+
+
+def choose_simulation(sim_results: str | Path | None, simulate: str | None, out_dir: Path) -> SimulationChoice:
+    if sim_results is not None and simulate is not None:
+        raise MastError("give either --sim-results DIR or --simulate PRESET, not both")
+    if simulate is not None:
+        return SimulationChoice(simulate_preset(simulate, out_dir), f"--simulate {simulate}", False)
+    if sim_results is not None:
+        return SimulationChoice(read_results(sim_results), "--sim-results", False)
+    return SimulationChoice(read_committed_run(), "committed run", True)
+
+
+def _design_note(design: MastDesign) -> str:
+    same = to_dict(design) == to_dict(load_preset("sss1"))
+    tail = "identical to the embedded preset sss1" if same else "differs from the embedded preset sss1"
+    return f"{design.name!r} as stored in the simulation's summary.json ({tail}); the numerical rows solve it"
+
+
+def table2_report(out_dir: str | Path, command: str, sim_results: str | Path | None = None,
+                  simulate: str | None = None, option_sets: list[dict[str, str]] | None = None) -> Table2Report:
+    """Build Table 2 and write the report files and figures into ``out_dir``."""
+    out = Path(out_dir)
+    choice = choose_simulation(sim_results, simulate, out)
+    sim, design, paper = choice.results, choice.results.design, load_paper_table2()
+    runs = solve_numerical(design, list(option_sets or []))
+    folder = str(committed_run_folder()) if choice.is_default else str(sim.folder)
+    table = build_table2(paper, runs, design, sim, sim_where=f"simulation results {folder}")
+    default = runs[0].solution
+    out.mkdir(parents=True, exist_ok=True)
+    figures.save(figures.force_figure(sim, table, paper, design.energy_bound_N), out / "force.png")
+    figures.save(figures.profile_figure(default, sim, design), out / "profile.png")
+    prov = Provenance(command=command, sim_folder=folder, sim_is_default=choice.is_default, sim_how=choice.how,
+                      sim_summary_provenance=dict(sim.summary.get("provenance", {})), design_name=design.name,
+                      design_note=_design_note(design))
+    extra = {
+        "design": to_dict(design),
+        "numerical": [{"options_asked": r.option_text, "solution": r.solution.to_dict()} for r in runs],
+        "energy": {"bound_N": design.energy_bound_N, "bound_from_solve_N": float(default.energy_bound_N),
+                   "strain_energy_per_bay_J": design.strain_energy_released_per_bay_J,
+                   "travel_per_bay_m": design.travel_per_bay_m,
+                   "simulation": dict(sim.summary["energy_balance"])},
+        "paper_check": paper_check(paper),
+        "paper_source": paper.source,
+        "figures": FIGURE_FILES,
+        **simulation_extra(sim),
+    }
+    paths = write_report(out, table, prov, extra)
+    paths.update({name: out / name for name in FIGURE_FILES})
+    return Table2Report(table=table, provenance=prov, paths=paths, simulation=sim, solutions=[r.solution for r in runs])
