@@ -89,9 +89,9 @@ def _fail(where: Path | str, message: str) -> None:
 def _number(where: Path, mapping: dict[str, Any], key: str, prefix: str = "") -> float:
     value = mapping.get(key)
     if key not in mapping:
-        _fail(where, f"key {prefix}{key!r} is missing: allowed a finite number")
+        _fail(where, f"key {prefix + key!r} is missing: allowed a finite number")
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        _fail(where, f"key {prefix}{key!r} = {value!r} is invalid: allowed a finite number")
+        _fail(where, f"key {prefix + key!r} = {value!r} is invalid: allowed a finite number")
     return float(value)
 
 

@@ -1,68 +1,15 @@
-"""Fixtures of the comparison tests.
+"""Fixtures of the comparison tests (the synthetic results folder is described in synthetic.py)."""
 
-``synthetic_results`` writes a SYNTHETIC simulation results folder in the CONTRIBUTING.md format: test
-input for the reader and the report, made up here, NOT a physics result. Its summary's phase-B range and
-mean are computed from the synthetic tension history it writes, so summary and history agree.
-"""
-
-from __future__ import annotations
-
-import csv
-import json
 from pathlib import Path
 
-import numpy as np
 import pytest
 
-from analytic.design import to_dict
-from analytic.presets import load_preset
-
-PHASE_A_END_S, PHASE_C_START_S, END_S = 6.0, 40.0, 46.0
-
-
-def write_synthetic_results(folder: Path, tension_file: str = "timeseries.csv") -> dict:
-    """A made-up results folder (labelled synthetic in its provenance); returns the summary written."""
-    design = load_preset("sss1")
-    speed = 0.03
-    period = design.travel_per_bay_m / speed
-    t = np.linspace(0.0, END_S, 921)
-    tension = 10.5 + 1.2 * np.sin(2 * np.pi * t / period) + 0.4 * np.sin(6 * np.pi * t / period)
-    tension[t < PHASE_A_END_S] *= t[t < PHASE_A_END_S] / PHASE_A_END_S
-    inside = (t >= PHASE_A_END_S) & (t <= PHASE_C_START_S)
-    tb, fb = t[inside], tension[inside]
-    summary = {
-        "bays": design.number_of_bays, "speed_m_per_s": speed,
-        "phase_a_end_s": PHASE_A_END_S, "phase_c_start_s": PHASE_C_START_S,
-        "phase_b_min_N": float(fb.min()), "phase_b_max_N": float(fb.max()),
-        "phase_b_mean_N": float(np.trapezoid(fb, tb) / (tb[-1] - tb[0])),
-        "period_per_bay_s": period,
-        "energy_balance": {"lanyard_work_J": 4.1, "strain_energy_released_J": 4.3, "dissipated_J": 0.15,
-                           "kinetic_J": 0.01, "residual_J": 0.04, "relative_residual": 0.0093},
-        "provenance": {"command": "SYNTHETIC test fixture (not a simulation)", "versions": {"exudyn": "none"},
-                       "wall_time_s": 0.0, "date": "2026-01-01T00:00:00+00:00"},
-        "design": to_dict(design), "config": {"synthetic": True},
-    }
-    folder.mkdir(parents=True, exist_ok=True)
-    (folder / "summary.json").write_text(json.dumps(summary, indent=2), encoding="utf-8")
-    with (folder / tension_file).open("w", newline="") as handle:
-        w = csv.writer(handle)
-        cols = ["time_s", "lanyard_tension_N", "top_plate_position_m", "deployed_length_m"]
-        cols += [f"theta_hinge_{k}_deg" for k in range(1, 6)]
-        cols += ["strain_energy_J", "kinetic_energy_J", "dissipated_energy_J"]
-        w.writerow(cols)
-        for ti, fi in zip(t, tension):
-            w.writerow([repr(float(ti)), repr(float(fi)), speed * ti, speed * ti] + [0.0] * 8)
-    s = np.linspace(0.0, 4 * design.batten_pitch_m, 41)
-    theta = design.theta_coil_deg * np.clip(1.0 - s / (3.2 * design.batten_pitch_m), 0.0, 1.0)
-    with (folder / "transition_profile.csv").open("w", newline="") as handle:
-        w = csv.writer(handle)
-        w.writerow(["arc_length_m", "helical_angle_deg"])
-        w.writerows([[repr(float(a)), repr(float(b))] for a, b in zip(s, theta)])
-    return summary
+from tests.comparison.synthetic import write_synthetic_results
 
 
 @pytest.fixture
 def synthetic_results(tmp_path: Path) -> Path:
+    """A SYNTHETIC results folder (test input, not a physics result) in tmp_path."""
     folder = tmp_path / "synthetic_results"
     write_synthetic_results(folder)
     return folder

@@ -1,0 +1,126 @@
+"""Reading a simulation results folder; missing or malformed ones give a one-line DesignError.
+
+Input folders are SYNTHETIC (see conftest.py): test input for the reader, not physics results.
+"""
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from analytic.errors import DesignError
+from analytic.presets import load_preset
+from comparison import results_reader
+from comparison.results_reader import read_committed_run, read_results
+from tests.comparison.synthetic import write_synthetic_results
+
+
+def test_reads_the_summary_history_and_profile_as_written(tmp_path):
+    summary = write_synthetic_results(tmp_path / "run")
+    sim = read_results(tmp_path / "run")
+    assert sim.summary == summary
+    assert (sim.phase_b_min_N, sim.phase_b_mean_N, sim.phase_b_max_N) == (
+        summary["phase_b_min_N"], summary["phase_b_mean_N"], summary["phase_b_max_N"])
+    assert sim.tension_file == "timeseries.csv"
+    assert sim.time_s.shape == sim.lanyard_tension_N.shape == (921,)
+    assert np.all(np.diff(sim.time_s) > 0)
+    assert sim.profile_arc_length_m.shape == sim.profile_helical_angle_deg.shape == (41,)
+    assert sim.design == load_preset("sss1")
+    assert sim.phase_b_mean_from_history_N() == pytest.approx(summary["phase_b_mean_N"], rel=1e-12)
+
+
+def test_reads_the_committed_run_layout_with_a_downsampled_tension_file(tmp_path):
+    write_synthetic_results(tmp_path / "run", tension_file="tension_downsampled.csv")
+    sim = read_results(tmp_path / "run")
+    assert sim.tension_file == "tension_downsampled.csv"
+    assert sim.files == ("summary.json", "tension_downsampled.csv", "transition_profile.csv")
+
+
+def _edit_summary(**changes):
+    def edit(folder: Path) -> None:
+        path = folder / "summary.json"
+        data = json.loads(path.read_text())
+        for key, value in changes.items():
+            table, _, sub = key.partition("__")
+            target = data[table] if sub else data
+            name = sub or table
+            if value is _DELETE:
+                del target[name]
+            else:
+                target[name] = value
+        path.write_text(json.dumps(data))
+    return edit
+
+
+_DELETE = object()
+
+
+def _write(name: str, text: str):
+    return lambda folder: (folder / name).write_text(text)
+
+
+def _delete(name: str):
+    return lambda folder: (folder / name).unlink()
+
+
+MALFORMED = {
+    "no summary": (_delete("summary.json"), "summary.json"),
+    "summary not JSON": (_write("summary.json", "{bays: 21"), "not valid JSON"),
+    "summary a list": (_write("summary.json", "[1, 2]"), "not a JSON object"),
+    "mean missing": (_edit_summary(phase_b_mean_N=_DELETE), "phase_b_mean_N"),
+    "mean text": (_edit_summary(phase_b_mean_N="11.2"), "phase_b_mean_N"),
+    "mean NaN": (_edit_summary(phase_b_mean_N=float("nan")), "phase_b_mean_N"),
+    "mean above max": (_edit_summary(phase_b_mean_N=99.0), "phase_b_mean_N"),
+    "bays zero": (_edit_summary(bays=0), "bays"),
+    "speed negative": (_edit_summary(speed_m_per_s=-0.03), "speed_m_per_s"),
+    "phases reversed": (_edit_summary(phase_a_end_s=50.0), "phase_a_end_s"),
+    "energy key missing": (_edit_summary(energy_balance__dissipated_J=_DELETE), "energy_balance.dissipated_J"),
+    "provenance missing": (_edit_summary(provenance=_DELETE), "provenance"),
+    "design field bad": (_edit_summary(design__coil_radius_m=-1.0), "coil_radius_m"),
+    "design field unknown": (_edit_summary(design__colour="red"), "colour"),
+    "no tension history": (_delete("timeseries.csv"), "tension history"),
+    "tension column missing": (_write("timeseries.csv", "time_s,force\n0,1\n1,2\n"), "lanyard_tension_N"),
+    "tension cell text": (_write("timeseries.csv", "time_s,lanyard_tension_N\n0,1\n10,abc\n"), "line 3"),
+    "tension too short": (_write("timeseries.csv", "time_s,lanyard_tension_N\n0,1\n"), "at least 2"),
+    "time decreasing": (_write("timeseries.csv", "time_s,lanyard_tension_N\n10,1\n5,2\n"), "decreases"),
+    "no sample in phase B": (_write("timeseries.csv", "time_s,lanyard_tension_N\n0,1\n1,2\n"), "phase B"),
+    "no profile": (_delete("transition_profile.csv"), "transition_profile.csv"),
+    "profile empty": (_write("transition_profile.csv", ""), "empty"),
+    "profile inf": (_write("transition_profile.csv", "arc_length_m,helical_angle_deg\n0,inf\n1,2\n"), "helical_angle_deg"),
+}
+
+
+@pytest.mark.parametrize("case", list(MALFORMED))
+def test_malformed_results_give_a_one_line_error_naming_what_is_wrong(synthetic_results, case):
+    damage, expected = MALFORMED[case]
+    damage(synthetic_results)
+    with pytest.raises(DesignError) as info:
+        read_results(synthetic_results)
+    message = str(info.value)
+    assert "\n" not in message
+    assert expected in message
+    assert str(synthetic_results) in message
+    assert "allowed" in message or "missing" in message or "not valid" in message
+
+
+def test_a_missing_folder_is_a_one_line_error(tmp_path):
+    with pytest.raises(DesignError, match="folder does not exist") as info:
+        read_results(tmp_path / "nowhere")
+    assert "\n" not in str(info.value)
+
+
+def test_an_absent_committed_run_says_what_to_give_instead(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(results_reader, "COMMITTED_RUN", Path("no") / "such" / "run")
+    with pytest.raises(DesignError) as info:
+        read_committed_run()
+    message = str(info.value)
+    assert "\n" not in message and "--sim-results DIR" in message and "--simulate PRESET" in message
+
+
+def test_the_committed_run_is_looked_up_beside_the_package_first(synthetic_results, monkeypatch, tmp_path):
+    shutil.copytree(synthetic_results, tmp_path / "copy")
+    monkeypatch.setattr(results_reader, "COMMITTED_RUN", tmp_path / "copy")  # absolute: found as is
+    assert read_committed_run().folder == tmp_path / "copy"
