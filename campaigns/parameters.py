@@ -1,0 +1,118 @@
+"""The names a campaign can vary: design fields, solver options, simulation settings, or free inputs.
+
+A campaign point is a flat mapping ``name -> value``. Each name is resolved once, when the campaign is
+defined, to a :class:`Parameter` that knows what it sets and how to read its text form, so a bad name is a
+one-line :class:`~analytic.errors.DesignError` before anything runs.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any, Literal
+
+from analytic.design import MastDesign, field_names, parse_field_value
+from analytic.errors import DesignError
+
+Kind = Literal["design", "option", "config", "input"]
+
+#: solver option names of CONTRIBUTING.md, used only while ``analytic.SolverOptions`` is not importable
+_FALLBACK_OPTIONS = {"twist_rule": "str", "torque_rule": "str", "slope_rule": "str", "exit_slope": "str",
+                     "diagonal": "str", "diagonal_stiffness_N_per_m": "float"}
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One varied name: what it sets (``kind``) and its value type (``float``, ``int`` or ``str``)."""
+
+    name: str
+    kind: Kind
+    type: str
+
+    @property
+    def numeric(self) -> bool:
+        return self.type in ("float", "int")
+
+    def parse(self, text: str) -> Any:
+        """The value of one text item (``--vary NAME=TEXT``)."""
+        text = text.strip()
+        if self.kind == "design":
+            return parse_field_value(self.name, text)
+        if self.kind == "option" and not self.numeric:
+            if not text:
+                raise DesignError(f"option {self.name} has an empty value")
+            return text
+        try:
+            value = float(text)
+        except ValueError:
+            raise DesignError(f"{self.name} = {text!r} is invalid: allowed a number") from None
+        return self.coerce(value)
+
+    def coerce(self, value: float) -> Any:
+        """A number of this parameter's type (integers must be whole)."""
+        if not math.isfinite(value):
+            raise DesignError(f"{self.name} = {value!r} is invalid: allowed a finite number")
+        if self.type == "int":
+            if value != round(value):
+                raise DesignError(f"{self.name} = {value!r} is invalid: allowed an integer")
+            return int(round(value))
+        return float(value)
+
+
+def _type_name(annotation: Any) -> str:
+    text = annotation if isinstance(annotation, str) else getattr(annotation, "__name__", str(annotation))
+    return {"float": "float", "int": "int", "bool": "str"}.get(text, "str")
+
+
+def solver_option_types() -> dict[str, str]:
+    """Solver option name -> value type, read from ``analytic.SolverOptions``."""
+    try:
+        from analytic.options import SolverOptions
+    except ImportError:
+        return dict(_FALLBACK_OPTIONS)
+    return {f.name: _type_name(f.type) for f in dataclasses.fields(SolverOptions)}
+
+
+def simulation_config_types() -> dict[str, str]:
+    """Simulation setting name -> value type, read from ``exudyn_mast.SimulationConfig``."""
+    config = simulation_config_class()
+    return {f.name: _type_name(f.type) for f in dataclasses.fields(config)}
+
+
+def simulation_config_class() -> type:
+    try:
+        from exudyn_mast import SimulationConfig  # type: ignore[attr-defined]
+    except ImportError:
+        raise DesignError("--simulate is not available: exudyn_mast.SimulationConfig is not built yet") from None
+    return SimulationConfig
+
+
+def resolve(name: str, mode: str) -> Parameter:
+    """The parameter called ``name`` for a campaign of ``mode`` (``analytic``, ``simulate``, ``function``).
+
+    Design fields come first; then solver options (analytic) or simulation settings (simulate). A
+    ``function`` campaign (a user's own Python model) takes any name as a float input.
+    """
+    design_types = {f.name: _type_name(f.type) for f in dataclasses.fields(MastDesign)}
+    if mode == "function":
+        return Parameter(name, "input", "float")
+    if name in design_types:
+        if name == "name":
+            raise DesignError("the design field 'name' is a label and cannot be varied")
+        return Parameter(name, "design", design_types[name])
+    if mode == "analytic":
+        options = solver_option_types()
+        if name in options:
+            return Parameter(name, "option", options[name])
+        raise DesignError(f"unknown field or option {name!r}: allowed design fields "
+                          f"{', '.join(n for n in field_names() if n != 'name')} or solver options "
+                          f"{', '.join(options)}")
+    if mode == "simulate":
+        config = simulation_config_types()
+        if name in config:
+            return Parameter(name, "config", config[name])
+        raise DesignError(f"unknown field or simulation setting {name!r}: allowed design fields "
+                          f"{', '.join(n for n in field_names() if n != 'name')} or simulation settings "
+                          f"{', '.join(config)}")
+    raise DesignError(f"unknown campaign mode {mode!r}: allowed analytic, simulate, function")

@@ -1,0 +1,186 @@
+"""Evaluate one campaign point: the analytic solve, an Exudyn simulation, or a user's Python function.
+
+A model is a small picklable object sent to the workers. ``run_batch`` evaluates a list of points and
+never raises for a failing point: the error text goes into that point's row (``status = "failed"``), so
+one bad design cannot stop a campaign. Simulation result files travel back as bytes so that the process
+holding the store writes them (workers need not share its file system).
+"""
+
+from __future__ import annotations
+
+import importlib
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+from analytic.design import from_dict
+from analytic.errors import DesignError
+
+#: the quantity every campaign reports and every study analyses
+OUTPUT = "lanyard_tension_N"
+
+
+@dataclass
+class RunResult:
+    """The row of one run (inputs, outputs, status, error, wall time) and the files it produced."""
+
+    row: dict[str, Any]
+    files: dict[str, bytes] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class AnalyticModel:
+    """``analytic.solve`` of the base design with the point's design fields and solver options applied."""
+
+    design: dict[str, Any]
+    options: dict[str, str]
+    option_names: tuple[str, ...]
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": "analytic", "design": self.design, "options": self.options}
+
+    def evaluate(self, inputs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, bytes]]:
+        from analytic import SolverOptions, solve
+
+        fields = {k: v for k, v in inputs.items() if k not in self.option_names}
+        options = {**self.options, **{k: str(v) for k, v in inputs.items() if k in self.option_names}}
+        design = from_dict({**self.design, **fields})
+        solution = solve(design, SolverOptions.from_strings(options) if options else None)
+        return {OUTPUT: float(solution.lanyard_tension_N), "energy_bound_N": float(solution.energy_bound_N),
+                "iterations": int(solution.iterations), "residual_rad": float(solution.residual_rad)}, {}
+
+
+@dataclass(frozen=True)
+class SimulationModel:
+    """``exudyn_mast.simulate`` of the base design; F_L is the phase-B mean of the lanyard tension."""
+
+    design: dict[str, Any]
+    config: dict[str, Any]
+    config_names: tuple[str, ...]
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": "simulate", "design": self.design, "config": self.config}
+
+    def evaluate(self, inputs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, bytes]]:
+        import exudyn_mast  # lazily: imports Exudyn only when a simulation runs
+
+        fields = {k: v for k, v in inputs.items() if k not in self.config_names}
+        config = {**self.config, **{k: v for k, v in inputs.items() if k in self.config_names}}
+        result = exudyn_mast.simulate(from_dict({**self.design, **fields}), exudyn_mast.SimulationConfig(**config))
+        summary = result.summary
+        with tempfile.TemporaryDirectory(prefix="exudyn-mast-run-") as tmp:
+            result.write(tmp)
+            files = {str(p.relative_to(tmp)): p.read_bytes() for p in sorted(Path(tmp).rglob("*")) if p.is_file()}
+        outputs = {OUTPUT: float(summary["phase_b_mean_N"])}
+        for key in ("phase_b_min_N", "phase_b_max_N"):
+            if key in summary:
+                outputs[key] = float(summary[key])
+        residual = summary.get("energy_balance", {}).get("relative_residual")
+        if residual is not None:
+            outputs["energy_relative_residual"] = float(residual)
+        return outputs, files
+
+
+@dataclass(frozen=True)
+class FunctionModel:
+    """A Python function ``f(inputs: dict) -> float | dict`` named ``"module:function"`` (scripts, tests)."""
+
+    ref: str
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": "function", "ref": self.ref}
+
+    def evaluate(self, inputs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, bytes]]:
+        value = resolve_function(self.ref)(dict(inputs))
+        outputs = dict(value) if isinstance(value, dict) else {OUTPUT: float(value)}
+        return outputs, {}
+
+
+def resolve_function(ref: str) -> Callable[[dict[str, Any]], Any]:
+    module, _, name = ref.partition(":")
+    target: Any = importlib.import_module(module)
+    for part in name.split("."):
+        target = getattr(target, part)
+    return target
+
+
+def function_ref(fn: Callable[..., Any]) -> str:
+    """``"module:qualname"`` of an importable function (a lambda or local function cannot go to workers)."""
+    ref = f"{fn.__module__}:{fn.__qualname__}"
+    if "<" in ref or resolve_function(ref) is not fn:
+        raise TypeError(f"{ref} is not importable by name; define the model at module level")
+    return ref
+
+
+def _one_line(exc: BaseException) -> str:
+    text = " ".join(str(exc).split()) or "(no message)"
+    return f"{type(exc).__name__}: {text}"
+
+
+def evaluate(model: Any, run_id: str, inputs: dict[str, Any]) -> RunResult:
+    """One point: its row holds the inputs, the outputs or the error text, the status and the wall time."""
+    start = time.perf_counter()
+    row: dict[str, Any] = {"run_id": run_id, **inputs}
+    try:
+        outputs, files = model.evaluate(inputs)
+        row.update(outputs)
+        row.update(status="ok", error="")
+    except Exception as exc:  # a failing run is recorded, never fatal
+        files = {}
+        row.update(status="failed", error=_one_line(exc))
+    row["wall_time_s"] = time.perf_counter() - start
+    return RunResult(row, files)
+
+
+def run_batch(model: Any, batch: list[tuple[str, dict[str, Any]]]) -> list[RunResult]:
+    """Evaluate several points in one task (keeps the per-task overhead small for fast analytic runs)."""
+    return [evaluate(model, run_id, inputs) for run_id, inputs in batch]
+
+
+# --- building a model from the user's base design, options and settings ---------------------------
+def check_options(options: dict[str, str]) -> None:
+    """Parse solver option text now (one-line DesignError) rather than fail every run later."""
+    if not options:
+        return
+    try:
+        from analytic import SolverOptions
+    except ImportError:
+        return  # the solver is not built yet: every run will record that error
+    SolverOptions.from_strings(dict(options))
+
+
+def build_model(mode: str, design: Any = None, options: dict[str, str] | None = None,
+                config: dict[str, Any] | None = None, function: Callable[..., Any] | str | None = None) -> Any:
+    """The model of a campaign: ``mode`` is ``analytic``, ``simulate`` or ``function``."""
+    from analytic.design import MastDesign, to_dict
+    from analytic.presets import load_preset
+    from campaigns.parameters import simulation_config_types, solver_option_types
+
+    if mode == "function":
+        if function is None:
+            raise TypeError("a function campaign needs model=<importable function>")
+        return FunctionModel(function if isinstance(function, str) else function_ref(function))
+    base = load_preset(design) if isinstance(design, str) else (design or load_preset("sss1"))
+    if not isinstance(base, MastDesign):
+        raise TypeError(f"design must be a MastDesign or a preset name, not {type(base).__name__}")
+    if mode == "analytic":
+        options = {k: str(v) for k, v in (options or {}).items()}
+        known = solver_option_types()
+        for name in options:
+            if name not in known:
+                raise DesignError(f"unknown solver option {name!r}: allowed {', '.join(known)}")
+        check_options(options)
+        return AnalyticModel(to_dict(base), options, tuple(known))
+    if mode == "simulate":
+        if options:
+            raise DesignError("--option sets the analytic solver; it has no effect with --simulate")
+        known = simulation_config_types()
+        config = dict(config or {})
+        for name in config:
+            if name not in known:
+                raise DesignError(f"unknown simulation setting {name!r}: allowed {', '.join(known)}")
+        return SimulationModel(to_dict(base), config, tuple(known))
+    raise DesignError(f"unknown campaign mode {mode!r}: allowed analytic, simulate, function")
+
