@@ -25,10 +25,11 @@ from comparison.table import Table2
 
 PHASE_COLOURS = {"A": "#f2d7d5", "B": "#d5f5e3", "C": "#d6eaf8"}
 BAND_COLOURS = {"paper_simulation": "tab:orange", "paper_test": "tab:purple"}
+DPI = 120  # figures are created and saved at this resolution, so data -> pixel maps are exact
 
 
 def _new_figure(width_in: float = 9.0, height_in: float = 5.0) -> tuple[Figure, object]:
-    fig = Figure(figsize=(width_in, height_in), layout="constrained")
+    fig = Figure(figsize=(width_in, height_in), dpi=DPI, layout="constrained")
     FigureCanvasAgg(fig)
     return fig, fig.add_subplot()
 
@@ -112,7 +113,7 @@ def profile_figure(solution, sim: SimulationResults | None, design: MastDesign) 
     return fig
 
 
-def save(fig: Figure, path: str | Path, dpi: int = 120) -> Path:
+def save(fig: Figure, path: str | Path, dpi: int = DPI) -> Path:
     """Write a figure as PNG through the Agg canvas; returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

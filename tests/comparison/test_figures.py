@@ -1,0 +1,119 @@
+"""Figures like 20 and 17(a)/18: the expected artists are there (matplotlib objects) and drawn (PNG pixels).
+
+The simulation input is SYNTHETIC (tests/comparison/synthetic.py), not a physics result.
+"""
+
+import numpy as np
+import pytest
+from matplotlib.collections import PolyCollection
+from matplotlib.image import imread
+from matplotlib.lines import Line2D
+from matplotlib.patches import Rectangle
+
+import analytic
+from analytic.presets import load_preset
+from comparison import figures
+from comparison.paper_data import load_paper_table2
+from comparison.results_reader import read_results
+from comparison.table import NumericalRun, build_table2
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.fixture(scope="module")
+def design():
+    return load_preset("sss1")
+
+
+@pytest.fixture(scope="module")
+def solution(design):
+    return analytic.solve(design)
+
+
+@pytest.fixture
+def sim(synthetic_results):
+    return read_results(synthetic_results)
+
+
+def artists(fig) -> dict:
+    ax = fig.axes[0]
+    return {a.get_gid(): a for a in ax.get_children() if a.get_gid()}
+
+
+def pixel(image: np.ndarray, ax, x: float, y: float) -> np.ndarray:
+    """RGB of the saved PNG at data point (x, y) of ``ax`` (figure and PNG share one dpi)."""
+    px, py = ax.transData.transform((x, y))
+    return image[int(round(image.shape[0] - py)), int(round(px)), :3]
+
+
+def test_force_figure_has_the_tension_numerical_lines_bands_phases_and_energy_bound(sim, solution, design):
+    paper = load_paper_table2()
+    table = build_table2(paper, [NumericalRun({}, solution)], design, sim)
+    fig = figures.force_figure(sim, table, paper, design.energy_bound_N)
+    got = artists(fig)
+    tension = got["simulation_tension"]
+    assert isinstance(tension, Line2D)
+    np.testing.assert_array_equal(tension.get_xdata(), sim.time_s)
+    np.testing.assert_array_equal(tension.get_ydata(), sim.lanyard_tension_N)
+    for gid, value in (("project_numerical", solution.lanyard_tension_N), ("paper_numerical", 11.808),
+                       ("energy_bound", design.energy_bound_N), ("simulation_mean", sim.phase_b_mean_N)):
+        assert isinstance(got[gid], Line2D)
+        np.testing.assert_allclose(got[gid].get_ydata(), value, rtol=0, atol=0)
+    for gid in ("paper_simulation", "paper_test"):
+        band, row = got[f"{gid}_band"], paper.row(gid)
+        assert isinstance(band, PolyCollection)  # fill_between
+        xy = np.vstack([p.vertices for p in band.get_paths()])
+        assert xy[:, 0].min() == pytest.approx(sim.phase_a_end_s) and xy[:, 0].max() == pytest.approx(sim.phase_c_start_s)
+        assert xy[:, 1].min() == pytest.approx(row.range_min_N) and xy[:, 1].max() == pytest.approx(row.range_max_N)
+    spans = {"A": (sim.time_s[0], sim.phase_a_end_s), "B": (sim.phase_a_end_s, sim.phase_c_start_s),
+             "C": (sim.phase_c_start_s, sim.time_s[-1])}
+    for phase, (a, b) in spans.items():
+        patch = got[f"phase_{phase}"]
+        assert isinstance(patch, Rectangle)  # axvspan
+        assert (patch.get_x(), patch.get_x() + patch.get_width()) == pytest.approx((a, b))
+    labels = fig.axes[0].get_legend_handles_labels()[1]
+    assert any("energy bound" in lab for lab in labels) and any("paper test" in lab for lab in labels)
+
+
+def test_force_png_is_valid_and_shows_the_phase_shades_and_the_paper_band(tmp_path, sim, solution, design):
+    paper = load_paper_table2()
+    table = build_table2(paper, [NumericalRun({}, solution)], design, sim)
+    fig = figures.force_figure(sim, table, paper, design.energy_bound_N)
+    path = figures.save(fig, tmp_path / "force.png")
+    assert path.read_bytes()[:8] == PNG_SIGNATURE
+    image = imread(path)
+    width, height = fig.get_size_inches() * fig.dpi
+    assert image.shape[:2] == (round(height), round(width))
+    ax = fig.axes[0]
+    t_a, t_b = 0.5 * sim.phase_a_end_s, 0.5 * (sim.phase_a_end_s + sim.phase_c_start_s)
+    y_free = 0.5 * (14.351 + design.energy_bound_N)  # above both paper bands, below the energy bound
+    white = np.ones(3)
+    phase_a, phase_b = pixel(image, ax, t_a, y_free), pixel(image, ax, t_b, y_free)
+    assert not np.allclose(phase_a, white, atol=0.02) and not np.allclose(phase_b, white, atol=0.02)
+    assert not np.allclose(phase_a, phase_b, atol=0.02)  # phases shaded differently
+    in_test_band = pixel(image, ax, t_b, 0.5 * (12.554 + 14.351))  # inside the paper test band only
+    assert not np.allclose(in_test_band, phase_b, atol=0.02)
+
+
+def test_profile_figure_has_analytic_and_simulation_profiles_and_eq6(tmp_path, sim, solution, design):
+    fig = figures.profile_figure(solution, sim, design)
+    got = artists(fig)
+    analytic_line = got["analytic_profile"]
+    np.testing.assert_array_equal(analytic_line.get_xdata(), np.asarray(solution.arc_length_m))
+    np.testing.assert_allclose(analytic_line.get_ydata(), np.degrees(solution.helical_angle_rad))
+    np.testing.assert_allclose(got["analytic_hinges"].get_ydata(), solution.theta_at_hinges_deg)
+    order = np.argsort(sim.profile_arc_length_m, kind="stable")
+    np.testing.assert_array_equal(got["simulation_profile"].get_xdata(), sim.profile_arc_length_m[order])
+    np.testing.assert_array_equal(got["simulation_profile"].get_ydata(), sim.profile_helical_angle_deg[order])
+    eq6 = got["eq6_assumption"]
+    x, y = np.asarray(eq6.get_xdata()), np.asarray(eq6.get_ydata())
+    assert y[0] == pytest.approx(design.theta_coil_deg)
+    assert np.allclose(y[x >= 3 * design.batten_pitch_m], design.theta_deploy_deg)
+    path = figures.save(fig, tmp_path / "profile.png")
+    image = imread(path)
+    assert path.read_bytes()[:8] == PNG_SIGNATURE and image.shape[2] in (3, 4)
+    ax = fig.axes[0]
+    s_mid = float(np.asarray(solution.arc_length_m)[len(solution.arc_length_m) // 2])
+    theta_mid = float(np.degrees(solution.helical_angle_rad[len(solution.arc_length_m) // 2]))
+    red = pixel(image, ax, s_mid, theta_mid)
+    assert red[0] > red[2] + 0.3  # the analytic profile is drawn (tab:red) where its data are
