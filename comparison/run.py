@@ -66,6 +66,14 @@ def choose_simulation(sim_results: str | Path | None, simulate: str | None, out_
     return SimulationChoice(read_committed_run(), "committed run", True)
 
 
+def _display(path: Path) -> str:
+    """A path as the user would type it: relative to the working folder when inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
+
+
 def _design_note(design: MastDesign) -> str:
     same = to_dict(design) == to_dict(load_preset("sss1"))
     tail = "identical to the embedded preset sss1" if same else "differs from the embedded preset sss1"
@@ -79,7 +87,7 @@ def table2_report(out_dir: str | Path, command: str, sim_results: str | Path | N
     choice = choose_simulation(sim_results, simulate, out)
     sim, design, paper = choice.results, choice.results.design, load_paper_table2()
     runs = solve_numerical(design, list(option_sets or []))
-    folder = str(committed_run_folder()) if choice.is_default else str(sim.folder)
+    folder = _display(committed_run_folder() if choice.is_default else sim.folder)
     table = build_table2(paper, runs, design, sim, sim_where=f"simulation results {folder}")
     default = runs[0].solution
     out.mkdir(parents=True, exist_ok=True)

@@ -1,0 +1,165 @@
+"""``exudyn-mast table2``: every report file is written, its numbers agree with analytic.solve and with
+the summary it read, provenance is stated, and bad input is a one-line error (exit 2).
+
+Simulation folders here are SYNTHETIC test input (tests/comparison/synthetic.py), not physics results,
+except in the last test, which reads the committed full SSS-1 run when it is present.
+"""
+
+import csv
+import datetime as dt
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+import analytic
+from analytic.presets import load_preset
+from comparison import results_reader
+from exudyn_mast.cli import main
+from tests.comparison.synthetic import write_synthetic_results
+
+REPORT = ("table2.md", "table2.csv", "table2.json", "force.png", "profile.png")
+COMMITTED = Path(__file__).resolve().parents[2] / "experiments" / "results" / "sss1"
+
+
+@pytest.fixture(scope="module")
+def sss1_solution():
+    return analytic.solve(load_preset("sss1"))
+
+
+@pytest.fixture
+def sim_folder(tmp_path):
+    folder = tmp_path / "synthetic_results"
+    write_synthetic_results(folder)
+    return folder
+
+
+def run_cli(*argv: str) -> int:
+    return main(["table2", *argv])
+
+
+def read_report(out: Path) -> tuple[dict, list[dict], str]:
+    data = json.loads((out / "table2.json").read_text())
+    with (out / "table2.csv").open(newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    return data, rows, (out / "table2.md").read_text()
+
+
+def one_line_error(capsys) -> str:
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    return err
+
+
+def test_report_files_agree_with_solve_and_with_the_summary(tmp_path, sim_folder, sss1_solution):
+    out = tmp_path / "out"
+    assert run_cli("--sim-results", str(sim_folder), "--out", str(out)) == 0
+    for name in REPORT:
+        assert (out / name).stat().st_size > 0
+    for name in ("force.png", "profile.png"):
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    data, csv_rows, md = read_report(out)
+    summary = json.loads((sim_folder / "summary.json").read_text())
+    rows = {r["id"]: r for r in data["rows"]}
+    by_id = {r["id"]: r for r in csv_rows}
+    assert set(rows) == set(by_id) == {"paper_numerical", "paper_simulation", "paper_test",
+                                       "project_numerical", "project_simulation"}
+    expected = {"project_numerical": (None, sss1_solution.lanyard_tension_N, None),
+                "project_simulation": (summary["phase_b_min_N"], summary["phase_b_mean_N"], summary["phase_b_max_N"]),
+                "paper_simulation": (9.606, 11.28, 12.554)}
+    for row_id, (lo, mean, hi) in expected.items():
+        assert (rows[row_id]["range_min_N"], rows[row_id]["mean_N"], rows[row_id]["range_max_N"]) == (lo, mean, hi)
+        assert float(by_id[row_id]["mean_N"]) == mean
+        assert by_id[row_id]["range_min_N"] == ("" if lo is None else repr(lo))
+        assert f"| {mean:.3f} |" in md
+    for cell in data["eq11_errors"]:
+        row, ref = rows[cell["row_id"]], rows[cell["reference_id"]]
+        assert cell["percent"] == pytest.approx((row["mean_N"] - ref["mean_N"]) / ref["mean_N"] * 100.0, rel=1e-14)
+        assert float(by_id[row["id"]][f"eq11_vs_{ref['id']}_percent"]) == cell["percent"]
+    assert data["energy"]["bound_N"] == pytest.approx(sss1_solution.energy_bound_N, rel=1e-12)
+    assert data["simulation_summary"] == summary
+    assert data["numerical"][0]["solution"]["lanyard_tension_N"] == sss1_solution.lanyard_tension_N
+    prov = data["provenance"]
+    assert prov["command"].startswith("exudyn-mast table2 --sim-results")
+    assert prov["package_version"] and prov["sim_is_default"] is False
+    made = dt.datetime.fromisoformat(prov["date_utc"])
+    assert abs((dt.datetime.now(dt.timezone.utc) - made).total_seconds()) < 600
+    assert prov["command"] in md and prov["package_version"] in md and str(sim_folder) in md
+    assert "-4.47 %" in md and "-4.00 %" in md
+
+
+def test_option_rows_are_added_and_bad_option_text_is_one_line(tmp_path, sim_folder, capsys):
+    assert run_cli("--sim-results", str(sim_folder), "--option", "twist_rule", "--out", str(tmp_path)) == 2
+    assert "--option" in one_line_error(capsys)
+    assert run_cli("--sim-results", str(sim_folder), "--option", "no_such_option=1", "--out", str(tmp_path)) == 2
+    assert "no_such_option" in one_line_error(capsys)
+
+
+def test_without_sim_results_the_committed_run_is_used_and_the_report_says_so(tmp_path, sim_folder, monkeypatch):
+    monkeypatch.setattr(results_reader, "COMMITTED_RUN", sim_folder)  # stands in for experiments/results/sss1
+    assert run_cli("--out", str(tmp_path / "out")) == 0
+    data, _, md = read_report(tmp_path / "out")
+    assert data["provenance"]["sim_is_default"] is True
+    assert "the committed full SSS-1 run, used by default because no --sim-results was given" in md
+
+
+def test_an_absent_committed_run_is_a_one_line_error(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(results_reader, "COMMITTED_RUN", Path("no") / "such" / "run")
+    assert run_cli("--out", str(tmp_path / "out")) == 2
+    err = one_line_error(capsys)
+    assert "committed SSS-1 run" in err and "--sim-results DIR" in err
+
+
+def test_malformed_sim_results_are_a_one_line_error(tmp_path, sim_folder, capsys):
+    (sim_folder / "transition_profile.csv").write_text("arc_length_m\n0\n1\n")
+    assert run_cli("--sim-results", str(sim_folder), "--out", str(tmp_path / "out")) == 2
+    assert "helical_angle_deg" in one_line_error(capsys)
+    assert run_cli("--sim-results", str(tmp_path / "missing"), "--out", str(tmp_path / "out")) == 2
+    assert "does not exist" in one_line_error(capsys)
+
+
+def test_sim_results_and_simulate_together_are_refused(tmp_path, sim_folder, capsys):
+    with pytest.raises(SystemExit) as info:
+        run_cli("--sim-results", str(sim_folder), "--simulate", "sss1")
+    assert info.value.code == 2
+    assert "not allowed with" in one_line_error(capsys)
+
+
+def test_simulate_calls_exudyn_mast_simulate_with_the_preset_and_reads_what_it_wrote(tmp_path, monkeypatch):
+    """Wiring only: a stand-in for exudyn_mast.simulate writes a SYNTHETIC folder (a full run takes far
+    too long for a test); the real simulation is covered by tests/exudyn_mast/."""
+    import exudyn_mast
+
+    calls = []
+
+    class StandIn:
+        def write(self, out_dir):
+            write_synthetic_results(Path(out_dir))
+
+    def simulate(design, config):
+        calls.append((design, config))
+        return StandIn()
+
+    monkeypatch.setattr(exudyn_mast, "simulate", simulate, raising=False)
+    monkeypatch.setattr(exudyn_mast, "SimulationConfig", lambda: "default-config", raising=False)
+    assert run_cli("--simulate", "sss1", "--out", str(tmp_path / "out")) == 0
+    assert calls == [(load_preset("sss1"), "default-config")]
+    data, _, md = read_report(tmp_path / "out")
+    assert data["provenance"]["sim_how"] == "--simulate sss1"
+    assert Path(data["provenance"]["sim_folder"]).is_relative_to(tmp_path / "out")
+
+
+@pytest.mark.skipif(not (COMMITTED / "summary.json").is_file(), reason="committed SSS-1 run not present yet")
+def test_readme_quick_start_on_the_committed_sss1_run(tmp_path, sss1_solution):
+    """The README's first command: the embedded SSS-1 default against the committed full run."""
+    out = tmp_path / "out"
+    assert run_cli("--out", str(out)) == 0
+    data, _, md = read_report(out)
+    summary = json.loads((COMMITTED / "summary.json").read_text())
+    rows = {r["id"]: r for r in data["rows"]}
+    assert rows["project_simulation"]["mean_N"] == summary["phase_b_mean_N"]
+    assert rows["project_numerical"]["mean_N"] == sss1_solution.lanyard_tension_N
+    assert data["provenance"]["sim_is_default"] is True and "committed full SSS-1 run" in md
+    assert math.isfinite(data["phase_b_mean_from_history_N"])
