@@ -5,12 +5,13 @@ This is what ``exudyn-mast table2`` runs (:mod:`exudyn_mast.cli.table2` only par
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from analytic.design import MastDesign, to_dict
-from analytic.errors import MastError
+from analytic.errors import DesignError, MastError
 from analytic.presets import load_preset
 from comparison import figures
 from comparison.paper_data import load_paper_table2
@@ -42,25 +43,54 @@ class Table2Report:
     solutions: list[Any]
 
 
-def simulate_preset(preset: str, out_dir: Path) -> SimulationResults:
-    """Run the Exudyn simulation of a preset (imported lazily), write it under ``out_dir`` and read it back."""
+def _config_value(config_class: type, name: str, text: str) -> Any:
+    """Text of ``--sim-set NAME=VALUE`` -> the type of that SimulationConfig field."""
+    kinds = {f.name: str(f.type) for f in dataclasses.fields(config_class)}
+    if name not in kinds:
+        raise DesignError(f"--sim-set {name}: unknown simulation setting: allowed {', '.join(kinds)}")
+    kind, low = kinds[name], text.strip().lower()
+    if "None" in kind and low in ("none", ""):
+        return None
+    if kind.startswith("bool"):
+        if low not in ("true", "false", "1", "0"):
+            raise DesignError(f"--sim-set {name}={text!r} is invalid: allowed true or false")
+        return low in ("true", "1")
+    for number, parse in (("int", int), ("float", float)):
+        if kind.startswith(number):
+            try:
+                return parse(text)
+            except ValueError:
+                raise DesignError(f"--sim-set {name}={text!r} is invalid: allowed a number ({kind})") from None
+    return text
+
+
+def simulate_preset(preset: str, out_dir: Path, settings: dict[str, str] | None = None) -> SimulationResults:
+    """Run the Exudyn simulation of a preset (imported lazily), write it under ``out_dir`` and read it back.
+
+    ``settings`` (``--sim-set NAME=VALUE``) change fields of the default ``exudyn_mast.SimulationConfig``.
+    """
     design = load_preset(preset)
     try:
         import exudyn_mast
         simulate, config_class = exudyn_mast.simulate, exudyn_mast.SimulationConfig
     except (ImportError, AttributeError) as exc:
         raise MastError(f"--simulate {preset}: the Exudyn simulation is not available ({exc})") from None
-    result = simulate(design, config_class())
+    changes = {k: _config_value(config_class, k, v) for k, v in (settings or {}).items()}
+    result = simulate(design, config_class(**changes))
     folder = Path(out_dir) / f"simulation_{preset}"
     result.write(folder)
     return read_results(folder)
 
 
-def choose_simulation(sim_results: str | Path | None, simulate: str | None, out_dir: Path) -> SimulationChoice:
+def choose_simulation(sim_results: str | Path | None, simulate: str | None, out_dir: Path,
+                      sim_settings: dict[str, str] | None = None) -> SimulationChoice:
     if sim_results is not None and simulate is not None:
         raise MastError("give either --sim-results DIR or --simulate PRESET, not both")
+    if sim_settings and simulate is None:
+        raise DesignError("--sim-set is allowed only with --simulate PRESET")
     if simulate is not None:
-        return SimulationChoice(simulate_preset(simulate, out_dir), f"--simulate {simulate}", False)
+        how = " ".join([f"--simulate {simulate}"] + [f"--sim-set {k}={v}" for k, v in (sim_settings or {}).items()])
+        return SimulationChoice(simulate_preset(simulate, out_dir, sim_settings), how, False)
     if sim_results is not None:
         return SimulationChoice(read_results(sim_results), "--sim-results", False)
     return SimulationChoice(read_committed_run(), "committed run", True)
@@ -81,10 +111,11 @@ def _design_note(design: MastDesign) -> str:
 
 
 def table2_report(out_dir: str | Path, command: str, sim_results: str | Path | None = None,
-                  simulate: str | None = None, option_sets: list[dict[str, str]] | None = None) -> Table2Report:
+                  simulate: str | None = None, option_sets: list[dict[str, str]] | None = None,
+                  sim_settings: dict[str, str] | None = None) -> Table2Report:
     """Build Table 2 and write the report files and figures into ``out_dir``."""
     out = Path(out_dir)
-    choice = choose_simulation(sim_results, simulate, out)
+    choice = choose_simulation(sim_results, simulate, out, sim_settings)
     sim, design, paper = choice.results, choice.results.design, load_paper_table2()
     runs = solve_numerical(design, list(option_sets or []))
     folder = _display(committed_run_folder() if choice.is_default else sim.folder)

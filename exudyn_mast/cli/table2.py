@@ -29,6 +29,8 @@ def register(subparsers: argparse._SubParsersAction, name: str) -> None:
     parser.add_argument("--option", dest="option_sets", action="append", default=[], metavar="NAME=VALUE",
                         help="an extra numerical row with these solver options; NAME=VALUE[,NAME=VALUE...] "
                              "(repeatable, one row each)")
+    parser.add_argument("--sim-set", dest="sim_settings", action="append", default=[], metavar="NAME=VALUE",
+                        help="with --simulate: change one exudyn_mast.SimulationConfig field (repeatable)")
     parser.add_argument("--out", default="out/table2", metavar="DIR", help="output folder (default out/table2)")
     parser.set_defaults(run=run)
 
@@ -38,8 +40,9 @@ def run(args: argparse.Namespace) -> int:
 
     option_sets = [parse_option_set(text) for text in args.option_sets]
     command = _command(args)
+    sim_settings = dict(split_assignment(text, "--sim-set") for text in args.sim_settings)
     report = table2_report(args.out, command, sim_results=args.sim_results, simulate=args.simulate,
-                           option_sets=option_sets)
+                           option_sets=option_sets, sim_settings=sim_settings)
     for row in report.table.rows:
         print(f"{row.label:40s} {row.mean_N:8.3f} N")
     print(f"wrote {', '.join(str(p) for p in report.paths.values())}")
@@ -53,6 +56,8 @@ def _command(args: argparse.Namespace) -> str:
         parts += ["--sim-results", args.sim_results]
     if args.simulate:
         parts += ["--simulate", args.simulate]
+    for text in args.sim_settings:
+        parts += ["--sim-set", text]
     for text in args.option_sets:
         parts += ["--option", text]
     parts += ["--out", args.out]

@@ -163,3 +163,28 @@ def test_readme_quick_start_on_the_committed_sss1_run(tmp_path, sss1_solution):
     assert rows["project_numerical"]["mean_N"] == sss1_solution.lanyard_tension_N
     assert data["provenance"]["sim_is_default"] is True and "committed full SSS-1 run" in md
     assert math.isfinite(data["phase_b_mean_from_history_N"])
+
+
+def test_sim_set_is_parsed_to_the_config_field_types_and_refused_without_simulate(tmp_path, sim_folder, capsys):
+    import dataclasses
+
+    from comparison.run import _config_value
+
+    @dataclasses.dataclass
+    class Config:  # the field kinds SimulationConfig uses (annotations as text, as in its module)
+        duration_s: "float | None" = None
+        elements_per_bay: "int" = 4
+        progress: "bool" = False
+        node_type: "str" = "RotVecLG"
+
+    assert _config_value(Config, "duration_s", "2.5") == 2.5
+    assert _config_value(Config, "duration_s", "none") is None
+    assert _config_value(Config, "elements_per_bay", "3") == 3
+    assert _config_value(Config, "progress", "true") is True
+    assert _config_value(Config, "node_type", "EP") == "EP"
+    with pytest.raises(analytic.DesignError, match="allowed duration_s"):
+        _config_value(Config, "mesh", "1")
+    with pytest.raises(analytic.DesignError, match="elements_per_bay"):
+        _config_value(Config, "elements_per_bay", "many")
+    assert run_cli("--sim-results", str(sim_folder), "--sim-set", "duration_s=1", "--out", str(tmp_path)) == 2
+    assert "--sim-set" in one_line_error(capsys)
