@@ -78,12 +78,12 @@ class LocalExecutor:
 class DaskExecutor:
     """An existing Dask distributed cluster at ``address`` (``tcp://HOST:PORT``), or a given ``Client``."""
 
-    def __init__(self, address: str | None = None, client: Any = None) -> None:
+    def __init__(self, address: str | None = None, client: Any = None, timeout: str = "10s") -> None:
         from distributed import Client
 
         if client is None:
             try:
-                client = Client(address, timeout="10s")
+                client = Client(address, timeout=timeout)
             except (OSError, TimeoutError) as exc:
                 raise DesignError(f"--scheduler {address}: cannot connect to a Dask scheduler ({exc})") from None
             self._owns_client = True

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from analytic.design import from_dict
-from analytic.errors import DesignError
+from analytic.errors import DesignError, SolverError
 
 #: the quantity every campaign reports and every study analyses
 OUTPUT = "lanyard_tension_N"
@@ -166,6 +166,10 @@ def build_model(mode: str, design: Any = None, options: dict[str, str] | None = 
     if not isinstance(base, MastDesign):
         raise TypeError(f"design must be a MastDesign or a preset name, not {type(base).__name__}")
     if mode == "analytic":
+        try:
+            from analytic import SolverOptions, solve  # noqa: F401
+        except ImportError as exc:
+            raise SolverError(f"the analytic solver is not available ({exc})") from None
         options = {k: str(v) for k, v in (options or {}).items()}
         known = solver_option_types()
         for name in options:

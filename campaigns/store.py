@@ -41,9 +41,13 @@ def atomic_write(path: Path, data: bytes) -> None:
     os.replace(tmp, path)
 
 
+#: top-level keys compared in this order, so the message names the cause (a seed) before its effect (points)
+_ORDER = ("format", "kind", "model", "inputs", "study", "points")
+
+
 def _first_difference(old: Any, new: Any, where: str = "") -> str:
     if isinstance(old, dict) and isinstance(new, dict):
-        for key in sorted(set(old) | set(new)):
+        for key in sorted(set(old) | set(new), key=lambda k: (_ORDER.index(k) if k in _ORDER else 99, k)):
             if old.get(key, "<absent>") != new.get(key, "<absent>"):
                 return _first_difference(old.get(key, "<absent>"), new.get(key, "<absent>"), f"{where}.{key}".lstrip("."))
         return where

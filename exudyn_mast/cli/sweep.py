@@ -1,0 +1,34 @@
+"""``exudyn-mast sweep``: F_L over a grid of design fields and solver options (Cartesian product)."""
+
+from __future__ import annotations
+
+import argparse
+
+from exudyn_mast.cli.campaign_flags import (add_execution_arguments, add_model_arguments, campaign_summary,
+                                            execution_kwargs, model_kwargs, print_campaign_summary, print_json)
+
+
+def register(subparsers: argparse._SubParsersAction, name: str) -> None:
+    parser = subparsers.add_parser(name, help="sweep F_L over a grid of design fields and solver options",
+                                   description=__doc__)
+    parser.add_argument("--vary", action="append", default=[], required=True,
+                        metavar="NAME=START:STOP:N|NAME=V1,V2,...",
+                        help="a design field, solver option (or with --simulate a simulation setting) and "
+                             "its values; several --vary make the Cartesian product")
+    add_model_arguments(parser)
+    add_execution_arguments(parser, "out/sweep")
+    parser.add_argument("--no-plots", action="store_true", help="skip the F_L figures")
+    parser.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    import campaigns
+
+    result = campaigns.sweep(args.vary, plots=not args.no_plots, **model_kwargs(args), **execution_kwargs(args))
+    summary = {**campaign_summary(result), "results_csv": str(result.folder / "results.csv")}
+    if args.json:
+        print_json(summary)
+    else:
+        print_campaign_summary(result)
+        print(f"results: {summary['results_csv']}")
+    return 1 if result.rows and len(result.failed) == len(result.rows) else 0

@@ -1,0 +1,71 @@
+"""Grid specs, the Cartesian product and the stable campaign hash."""
+
+import subprocess
+import sys
+
+import pytest
+
+from analytic.errors import DesignError
+from campaigns.grid import parse_axis, product
+from campaigns.sweep import sweep_campaign
+
+MODEL = "tests.campaigns.campaign_models:quadratic"
+
+
+def test_start_stop_n_includes_both_ends():
+    axis = parse_axis("coil_radius_m=0.06:0.09:4", "function")
+    assert axis.values == (0.06, 0.07, 0.08, 0.09)
+
+
+def test_list_and_integer_fields():
+    axis = parse_axis("number_of_bays=5,10,21", "analytic")
+    assert axis.values == (5, 10, 21) and all(isinstance(v, int) for v in axis.values)
+    assert parse_axis("transition_segments=3:5:3", "analytic").values == (3, 4, 5)
+    with pytest.raises(DesignError, match="integer"):
+        parse_axis("number_of_bays=5:6:3", "analytic")  # 5.5 is not a bay count
+
+
+def test_text_options_take_lists_only():
+    assert parse_axis("twist_rule=per_rod,zero", "analytic").values == ("per_rod", "zero")
+    with pytest.raises(DesignError, match="text values"):
+        parse_axis("twist_rule=1:2:3", "analytic")
+
+
+@pytest.mark.parametrize("spec, message", [
+    ("coil_radius_m", "NAME=START:STOP:N"),
+    ("coil_radius_m=0.06:0.09", "START:STOP:N"),
+    ("coil_radius_m=0.06:0.09:0", "N = '0'"),
+    ("coil_radius_m=0.06:0.09:2.5", "N = '2.5'"),
+    ("coil_radius_m=a,b", "allowed a number"),
+    ("coil_radius_m=0.06,,0.07", "empty value"),
+    ("coil_radius_m=0.06,0.06", "repeated"),
+    ("coil_radus_m=1,2", "unknown field or option 'coil_radus_m'"),
+    ("name=a,b", "label"),
+])
+def test_bad_specs_are_one_line_errors(spec, message):
+    with pytest.raises(DesignError, match=message) as info:
+        parse_axis(spec, "analytic")
+    assert "\n" not in str(info.value)
+
+
+def test_product_is_cartesian_last_axis_fastest():
+    axes = [parse_axis("x=1,2,3", "function"), parse_axis("y=10,20", "function")]
+    points = product(axes)
+    assert points == [{"x": x, "y": y} for x in (1.0, 2.0, 3.0) for y in (10.0, 20.0)]
+    with pytest.raises(DesignError, match="more than once"):
+        product(axes + [parse_axis("x=4", "function")])
+
+
+def _hash_in_subprocess() -> str:
+    code = ("from campaigns.sweep import sweep_campaign;"
+            f"print(sweep_campaign(['x=0:1:5', 'y=1,2'], model={MODEL!r})[0].hash)")
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+
+
+def test_hash_is_stable_across_processes_and_changes_with_the_definition():
+    campaign, _ = sweep_campaign(["x=0:1:5", "y=1,2"], model=MODEL)
+    assert campaign.hash == _hash_in_subprocess()
+    assert campaign.hash != sweep_campaign(["x=0:1:6", "y=1,2"], model=MODEL)[0].hash
+    assert campaign.hash != sweep_campaign(["y=1,2", "x=0:1:5"], model=MODEL)[0].hash
+    other_model = "tests.campaigns.campaign_models:linear"
+    assert campaign.hash != sweep_campaign(["x=0:1:5", "y=1,2"], model=other_model)[0].hash

@@ -1,0 +1,68 @@
+"""A campaign killed by SIGKILL half-way and rerun ends with exactly the rows of an uninterrupted run."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import campaigns
+from tests.campaigns.campaign_models import quadratic
+
+REPO = Path(__file__).resolve().parents[2]
+VARY = ["x=0:1:30", "y=-1,1"]  # 60 runs of 20 ms on 2 workers
+MODEL = "tests.campaigns.campaign_models:slow_quadratic"
+SCRIPT = ("import sys, campaigns; campaigns.sweep({vary!r}, model={model!r}, out=sys.argv[1], workers=2, "
+          "progress=False, plots=False)")
+
+
+def _rows_without_wall_time(folder: Path) -> list[dict]:
+    with open(folder / "results.csv", newline="") as handle:
+        return [{k: v for k, v in row.items() if k != "wall_time_s"} for row in csv.DictReader(handle)]
+
+
+def _session_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+def test_resume_after_sigkill_gives_exactly_the_uninterrupted_rows(tmp_path):
+    reference = tmp_path / "reference"
+    campaigns.sweep(VARY, model=MODEL, out=reference, workers=2, progress=False, plots=False)
+    expected = _rows_without_wall_time(reference)
+    assert len(expected) == 60
+
+    killed = tmp_path / "killed"
+    env = {**os.environ, "PYTHONPATH": str(REPO) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+    proc = subprocess.Popen([sys.executable, "-c", SCRIPT.format(vary=VARY, model=MODEL), str(killed)],
+                            cwd=REPO, env=env, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 60
+        while len(list((killed / "runs").glob("r*.json"))) < 10:  # wait until it is well under way
+            assert proc.poll() is None, "the campaign ended before it could be killed"
+            assert time.monotonic() < deadline
+            time.sleep(0.005)
+        os.kill(proc.pid, signal.SIGKILL)  # the campaign process only; its pool workers must notice
+        proc.wait(timeout=10)
+        finished_at_kill = len(list((killed / "runs").glob("r*.json")))
+        assert 10 <= finished_at_kill < 60, finished_at_kill
+        deadline = time.monotonic() + 5
+        while _session_alive(proc.pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not _session_alive(proc.pid), "pool workers outlived the killed campaign"
+    finally:
+        if _session_alive(proc.pid):
+            os.killpg(proc.pid, signal.SIGKILL)
+
+    resumed = campaigns.sweep(VARY, model=MODEL, out=killed, workers=2, progress=False, plots=False)
+    assert resumed.skipped == finished_at_kill and resumed.computed == 60 - finished_at_kill
+    rows = _rows_without_wall_time(killed)
+    assert rows == expected  # same run ids, inputs and outputs in the same order: none lost, none doubled
+    assert len({r["run_id"] for r in rows}) == 60
+    for row in rows:
+        assert float(row["lanyard_tension_N"]) == quadratic({"x": float(row["x"]), "y": float(row["y"])})

@@ -1,0 +1,65 @@
+"""Sobol indices: first checked on the Ishigami function against its analytic indices, then on F_L."""
+
+import json
+import math
+
+import pytest
+
+import campaigns
+from analytic.errors import DesignError, SolverError
+from tests.campaigns.campaign_models import ishigami_indices
+
+ISHIGAMI = "tests.campaigns.campaign_models:ishigami"
+RANGES = {name: (-math.pi, math.pi) for name in ("x1", "x2", "x3")}
+
+
+def test_ishigami_indices_match_the_analytic_values(tmp_path):
+    result = campaigns.sobol(RANGES, samples=2048, seed=0, model=ISHIGAMI, out=tmp_path, workers=1, progress=False)
+    assert len(result.campaign.rows) == 2048 * (3 + 2)
+    for name, (s1, st) in ishigami_indices().items():
+        found = result.indices[name]
+        assert found["S1"] == pytest.approx(s1, abs=0.02), name
+        assert found["ST"] == pytest.approx(st, abs=0.02), name
+        assert abs(found["S1"] - s1) <= found["S1_conf"] and abs(found["ST"] - st) <= found["ST_conf"]
+    stored = json.loads((tmp_path / "sobol.json").read_text())
+    assert stored["indices"]["x2"]["S1"] == result.indices["x2"]["S1"]
+    assert (tmp_path / "sobol.png").stat().st_size > 0
+
+
+def test_second_order_ishigami_interaction_is_x1_x3(tmp_path):
+    result = campaigns.sobol(RANGES, samples=1024, seed=1, second_order=True, model=ISHIGAMI, out=tmp_path,
+                             workers=1, progress=False)
+    s13 = ishigami_indices()["x1"][1] - ishigami_indices()["x1"][0]  # V13 / V: the only interaction
+    assert result.second_order["x1*x3"] == pytest.approx(s13, abs=0.05)
+    assert abs(result.second_order["x1*x2"]) < 0.05 and abs(result.second_order["x2*x3"]) < 0.05
+
+
+def test_sample_size_must_be_a_power_of_two(tmp_path):
+    with pytest.raises(DesignError, match="power of 2"):
+        campaigns.sobol(RANGES, samples=1000, model=ISHIGAMI, out=tmp_path, workers=1, progress=False)
+
+
+def test_failed_runs_stop_the_analysis_with_a_clear_error(tmp_path):
+    with pytest.raises(SolverError, match=r"runs failed.*NoRootError"):
+        campaigns.sobol({"x": (-1.0, 1.0)}, samples=16, model="tests.campaigns.campaign_models:failing_at_negative_x",
+                        out=tmp_path, workers=1, progress=False)
+
+
+def _solver_available() -> bool:
+    try:
+        from analytic import solve  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+@pytest.mark.skipif(not _solver_available(), reason="analytic.solve not built yet")
+def test_lanyard_tension_ignores_the_top_plate_mass(tmp_path):
+    """The quasi-static method of Section 2 has no mass in it: its total index must be exactly 0."""
+    ranges = {"coil_radius_m": (0.0735, 0.0765), "batten_pitch_m": (0.0931, 0.0969),
+              "top_plate_mass_kg": (0.01, 0.1)}
+    result = campaigns.sobol(ranges, samples=64, out=tmp_path, workers=2, progress=False)
+    assert result.indices["top_plate_mass_kg"]["ST"] == 0.0
+    assert abs(result.indices["top_plate_mass_kg"]["S1"]) < 1e-12
+    total = sum(v["ST"] for v in result.indices.values())
+    assert total > 0.9  # the two geometric fields carry the variance
