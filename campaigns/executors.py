@@ -108,16 +108,21 @@ class DaskExecutor:
             self.client.close()
 
 
+def check_execution(workers: int | None = None, scheduler: Any = None) -> None:
+    """One-line errors for bad ``--workers`` / ``--scheduler`` text, before any campaign is set up."""
+    if isinstance(scheduler, str) and "://" not in scheduler:
+        raise DesignError(f"--scheduler {scheduler!r} is invalid: allowed a Dask address tcp://HOST:PORT")
+    if workers is not None and (not isinstance(workers, int) or workers < 1):
+        raise DesignError(f"--workers {workers} is invalid: allowed an integer >= 1")
+
+
 def make_executor(workers: int | None = None, scheduler: Any = None) -> Executor:
     """``scheduler``: a Dask address or Client (wins over ``workers``); else ``workers`` (None = all cores)."""
+    check_execution(workers, scheduler)
     if scheduler is not None:
         if isinstance(scheduler, str):
-            if "://" not in scheduler:
-                raise DesignError(f"--scheduler {scheduler!r} is invalid: allowed a Dask address tcp://HOST:PORT")
             return DaskExecutor(address=scheduler)
         return DaskExecutor(client=scheduler)
-    if workers is not None and workers < 1:
-        raise DesignError(f"--workers {workers} is invalid: allowed an integer >= 1")
     if workers == 1:
         return InlineExecutor()
     return LocalExecutor(workers)

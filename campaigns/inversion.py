@@ -109,8 +109,6 @@ def default_bounds(name: str, nominal: float) -> tuple[float, float]:
 def invert(target_N: float, free: str, *, bounds: tuple[float, float] | None = None, design: Any = None,
            options: Mapping[str, str] | None = None) -> InversionResult:
     """The value of design field ``free`` in ``bounds`` for which ``analytic.solve`` gives ``target_N``."""
-    from analytic import SolverOptions, solve
-
     parameter = resolve(free, "analytic")
     if parameter.kind != "design" or parameter.type != "float":
         raise DesignError(f"--free {free}: allowed a real-valued design field")
@@ -119,6 +117,10 @@ def invert(target_N: float, free: str, *, bounds: tuple[float, float] | None = N
     lo, hi = bounds if bounds is not None else default_bounds(free, nominal)
     if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
         raise DesignError(f"--bounds {lo}:{hi} is invalid: allowed LO:HI with LO < HI")
+    try:
+        from analytic import SolverOptions, solve
+    except ImportError as exc:
+        raise SolverError(f"the analytic solver is not available ({exc})") from None
     solver_options = SolverOptions.from_strings(dict(options)) if options else None
 
     def force(x: float) -> float:

@@ -18,17 +18,19 @@ from analytic.errors import DesignError
 Kind = Literal["design", "option", "config", "input"]
 
 #: solver option names of CONTRIBUTING.md, used only while ``analytic.SolverOptions`` is not importable
-_FALLBACK_OPTIONS = {"twist_rule": "str", "torque_rule": "str", "slope_rule": "str", "exit_slope": "str",
-                     "diagonal": "str", "diagonal_stiffness_N_per_m": "float"}
+_FALLBACK_OPTIONS = {"twist_rule": ("str", False), "torque_rule": ("str", False), "slope_rule": ("str", False),
+                     "exit_slope": ("str", False), "diagonal": ("str", False),
+                     "diagonal_stiffness_N_per_m": ("float", False)}
 
 
 @dataclass(frozen=True)
 class Parameter:
-    """One varied name: what it sets (``kind``) and its value type (``float``, ``int`` or ``str``)."""
+    """One varied name: what it sets (``kind``), its value type (float, int, str, bool), None allowed?"""
 
     name: str
     kind: Kind
     type: str
+    optional: bool = False
 
     @property
     def numeric(self) -> bool:
@@ -39,9 +41,15 @@ class Parameter:
         text = text.strip()
         if self.kind == "design":
             return parse_field_value(self.name, text)
-        if self.kind == "option" and not self.numeric:
+        if self.optional and text.lower() == "none":
+            return None
+        if self.type == "bool":
+            if text.lower() not in ("true", "false", "1", "0", "yes", "no"):
+                raise DesignError(f"{self.name} = {text!r} is invalid: allowed true or false")
+            return text.lower() in ("true", "1", "yes")
+        if not self.numeric:
             if not text:
-                raise DesignError(f"option {self.name} has an empty value")
+                raise DesignError(f"{self.name} has an empty value")
             return text
         try:
             value = float(text)
@@ -60,13 +68,17 @@ class Parameter:
         return float(value)
 
 
-def _type_name(annotation: Any) -> str:
+def _type_name(annotation: Any) -> tuple[str, bool]:
+    """(value type, None allowed) of a dataclass field annotation such as ``"float | None"``."""
     text = annotation if isinstance(annotation, str) else getattr(annotation, "__name__", str(annotation))
-    return {"float": "float", "int": "int", "bool": "str"}.get(text, "str")
+    parts = [p.strip() for p in text.replace("Optional[", "").rstrip("]").split("|")]
+    optional = "None" in parts
+    base = next((p for p in parts if p != "None"), "str")
+    return ({"float": "float", "int": "int", "bool": "bool"}.get(base, "str"), optional)
 
 
-def solver_option_types() -> dict[str, str]:
-    """Solver option name -> value type, read from ``analytic.SolverOptions``."""
+def solver_option_types() -> dict[str, tuple[str, bool]]:
+    """Solver option name -> (value type, None allowed), read from ``analytic.SolverOptions``."""
     try:
         from analytic.options import SolverOptions
     except ImportError:
@@ -74,8 +86,8 @@ def solver_option_types() -> dict[str, str]:
     return {f.name: _type_name(f.type) for f in dataclasses.fields(SolverOptions)}
 
 
-def simulation_config_types() -> dict[str, str]:
-    """Simulation setting name -> value type, read from ``exudyn_mast.SimulationConfig``."""
+def simulation_config_types() -> dict[str, tuple[str, bool]]:
+    """Simulation setting name -> (value type, None allowed), read from ``exudyn_mast.SimulationConfig``."""
     config = simulation_config_class()
     return {f.name: _type_name(f.type) for f in dataclasses.fields(config)}
 
@@ -94,7 +106,7 @@ def resolve(name: str, mode: str) -> Parameter:
     Design fields come first; then solver options (analytic) or simulation settings (simulate). A
     ``function`` campaign (a user's own Python model) takes any name as a float input.
     """
-    design_types = {f.name: _type_name(f.type) for f in dataclasses.fields(MastDesign)}
+    design_types = {f.name: _type_name(f.type)[0] for f in dataclasses.fields(MastDesign)}
     if mode == "function":
         return Parameter(name, "input", "float")
     if name in design_types:
@@ -104,14 +116,14 @@ def resolve(name: str, mode: str) -> Parameter:
     if mode == "analytic":
         options = solver_option_types()
         if name in options:
-            return Parameter(name, "option", options[name])
+            return Parameter(name, "option", *options[name])
         raise DesignError(f"unknown field or option {name!r}: allowed design fields "
                           f"{', '.join(n for n in field_names() if n != 'name')} or solver options "
                           f"{', '.join(options)}")
     if mode == "simulate":
         config = simulation_config_types()
         if name in config:
-            return Parameter(name, "config", config[name])
+            return Parameter(name, "config", *config[name])
         raise DesignError(f"unknown field or simulation setting {name!r}: allowed design fields "
                           f"{', '.join(n for n in field_names() if n != 'name')} or simulation settings "
                           f"{', '.join(config)}")

@@ -23,6 +23,7 @@ import numpy as np
 
 from analytic.errors import DesignError, SolverError
 from campaigns.campaign import Campaign, plain
+from campaigns.executors import check_execution
 from campaigns.engine import CampaignResult, run_campaign
 from campaigns.parameters import resolve
 from campaigns.plots import plot_sobol
@@ -123,6 +124,7 @@ def sobol(ranges: Mapping[str, tuple[float, float]], *, out: str | Path, samples
           model: Callable[..., Any] | str | None = None, workers: int | None = None, scheduler: Any = None,
           progress: bool = True) -> SobolResult:
     """Run (or resume) a Sobol study of F_L into ``out``: ``sobol.json``, ``sobol.csv``, ``sobol.png``."""
+    check_execution(workers, scheduler)
     campaign, problem = sobol_campaign(ranges, samples=samples, second_order=second_order, seed=seed,
                                        design=design, options=options, simulate=simulate, config=config,
                                        model=model)

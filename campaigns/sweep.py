@@ -16,6 +16,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 from analytic.errors import DesignError
 from campaigns.campaign import Campaign
+from campaigns.executors import check_execution
 from campaigns.engine import CampaignResult, run_campaign
 from campaigns.grid import Axis, axis_from_values, parse_axis, product
 from campaigns.plots import plot_sweep
@@ -72,6 +73,7 @@ def sweep(vary: Sequence[str] | Mapping[str, Sequence[Any]], *, out: str | Path,
     ``model``: instead, an importable Python function ``f(inputs: dict) -> float``.
     ``workers``/``scheduler``: see :func:`campaigns.executors.make_executor`.
     """
+    check_execution(workers, scheduler)
     campaign, axes = sweep_campaign(vary, design=design, options=options, simulate=simulate, config=config,
                                     model=model)
     result = run_campaign(campaign, out, workers=workers, scheduler=scheduler, progress=progress)

@@ -30,6 +30,7 @@ from analytic.design import to_dict
 from analytic.errors import DesignError, SolverError
 from analytic.presets import load_preset
 from campaigns.campaign import Campaign, plain
+from campaigns.executors import check_execution
 from campaigns.engine import CampaignResult, run_campaign
 from campaigns.parameters import resolve
 from campaigns.plots import plot_histogram
@@ -126,6 +127,7 @@ def monte_carlo(tolerances: Mapping[str, str | Tolerance], *, out: str | Path, s
                 nominal: Mapping[str, float] | None = None, workers: int | None = None, scheduler: Any = None,
                 progress: bool = True) -> MonteCarloResult:
     """Run (or resume) a Monte Carlo study into ``out``: ``uncertainty.json`` and ``histogram.png``."""
+    check_execution(workers, scheduler)
     campaign = monte_carlo_campaign(tolerances, samples=samples, seed=seed, design=design, options=options,
                                     simulate=simulate, config=config, model=model, nominal=nominal)
     result = run_campaign(campaign, out, workers=workers, scheduler=scheduler, progress=progress)

@@ -1,5 +1,5 @@
 """Flags shared by the campaign subcommands (``sweep``, ``sensitivity``, ``uncertainty``): the model to run
-(analytic with ``--option``, or ``--simulate`` with ``--sim``), where to store results, and where to run."""
+(analytic with ``--option``, or ``--simulate`` with ``--sim-set``), where to store results, and where to run."""
 
 from __future__ import annotations
 
@@ -17,8 +17,8 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
                         help="analytic solver option for every run (repeatable)")
     parser.add_argument("--simulate", action="store_true", help="run the Exudyn simulation per point "
                         "(F_L = phase-B mean) instead of the analytic solve")
-    parser.add_argument("--sim", dest="sim_settings", action="append", default=[], metavar="NAME=VALUE",
-                        help="simulation setting for every run with --simulate (repeatable)")
+    parser.add_argument("--sim-set", dest="sim_settings", action="append", default=[], metavar="NAME=VALUE",
+                        help="with --simulate: one exudyn_mast.SimulationConfig field for every run (repeatable)")
 
 
 def add_execution_arguments(parser: argparse.ArgumentParser, default_out: str) -> None:
@@ -41,14 +41,14 @@ def model_kwargs(args: argparse.Namespace) -> dict[str, Any]:
     if args.sim_settings and not args.simulate:
         from analytic.errors import DesignError
 
-        raise DesignError("--sim needs --simulate")
+        raise DesignError("--sim-set needs --simulate")
     for item in args.sim_settings:
-        name, text = split_assignment(item, "--sim")
+        name, text = split_assignment(item, "--sim-set")
         parameter = resolve(name, "simulate")
         if parameter.kind != "config":
             from analytic.errors import DesignError
 
-            raise DesignError(f"--sim {name}: a design field; set it with --set {name}=VALUE")
+            raise DesignError(f"--sim-set {name}: a design field; set it with --set {name}=VALUE")
         config[name] = parameter.parse(text)
     return {"design": design_from_args(args), "options": options, "simulate": args.simulate, "config": config}
 

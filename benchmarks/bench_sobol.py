@@ -1,0 +1,66 @@
+"""Speed of a 10,000-design analytic Sobol study (issue 5, item 6; goal: under 60 s on 2 cores).
+
+Remark 1's uncertain quantities, uniform over +-2 % (coil radius, batten pitch) and +-5 % (longeron
+Young's modulus) about SSS-1; SALib Sobol sample with N = 2048, i.e. N (D + 2) = 10,240 designs, run by
+``campaigns.sobol`` into a fresh folder on a local pool of all cores (store, batching and progress bar
+included). Prints the wall time (total, per design), peak memory and the indices found.
+
+    python benchmarks/bench_sobol.py [--samples 2048] [--workers N] [--repeat 1]
+    python benchmarks/bench_sobol.py --model MODULE:FUNCTION   # machinery overhead with a trivial model
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import campaigns  # noqa: E402
+from analytic import load_preset  # noqa: E402
+
+FIELDS = {"coil_radius_m": 0.02, "batten_pitch_m": 0.02, "longeron_youngs_modulus_Pa": 0.05}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--samples", type=int, default=2048)
+    parser.add_argument("--workers", type=int, default=None, help="default: all cores")
+    parser.add_argument("--repeat", type=int, default=1, help="runs of the whole study (median reported)")
+    parser.add_argument("--model", default=None, help="MODULE:FUNCTION instead of analytic.solve")
+    args = parser.parse_args()
+    design = load_preset("sss1")
+    ranges = {n: (getattr(design, n) * (1 - w), getattr(design, n) * (1 + w)) for n, w in FIELDS.items()}
+    if args.model:
+        ranges = {f"x{i}": (0.0, 1.0) for i in range(1, 4)}
+    times = []
+    for _ in range(args.repeat):
+        with tempfile.TemporaryDirectory(prefix="bench-sobol-") as out:
+            start = time.perf_counter()
+            result = campaigns.sobol(ranges, samples=args.samples, out=out, workers=args.workers, model=args.model,
+                                     progress=False)
+            times.append(time.perf_counter() - start)
+    runs = len(result.campaign.rows)
+    wall = statistics.median(times)
+    peak_self = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    peak_child = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    per_run = [r["wall_time_s"] for r in result.campaign.rows]
+    print(f"Sobol study: {runs} designs ({args.samples} x (D + 2), D = {len(ranges)}), "
+          f"{result.campaign.campaign.model.to_dict()['kind']} model, workers = {args.workers or os.cpu_count()}")
+    print(f"wall time: {wall:.2f} s (median of {len(times)}: {', '.join(f'{t:.2f}' for t in times)}), "
+          f"{1e3 * wall / runs:.3f} ms per design; median solve {1e3 * statistics.median(per_run):.3f} ms in a worker")
+    print(f"peak memory: {peak_self:.0f} MB (this process), {peak_child:.0f} MB (largest worker)")
+    print(f"goal < 60 s: {'met' if wall < 60 else 'NOT met'}")
+    for name, v in result.indices.items():
+        print(f"  {name:28s} S1 = {v['S1']:.4f} +- {v['S1_conf']:.4f}   ST = {v['ST']:.4f} +- {v['ST_conf']:.4f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,119 @@
+"""The campaign subcommands: sweep, sensitivity, uncertainty, design (one-line errors, results, resume)."""
+
+import csv
+import json
+
+import pytest
+
+from exudyn_mast.cli import main
+
+
+def _solver_available() -> bool:
+    try:
+        from analytic import solve  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+needs_solver = pytest.mark.skipif(not _solver_available(), reason="analytic.solve not built yet")
+
+
+def _one_line_error(capsys, argv, *fragments):
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse usage errors
+        code = exc.code
+    err = capsys.readouterr().err
+    assert code == 2, err
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    for fragment in fragments:
+        assert fragment in err, err
+    return err
+
+
+@pytest.mark.parametrize("argv, fragments", [
+    (["sweep", "--vary", "coil_radus_m=1,2"], ["unknown field or option 'coil_radus_m'"]),
+    (["sweep", "--vary", "coil_radius_m=0.07:0.08"], ["START:STOP:N"]),
+    (["sweep", "--vary", "coil_radius_m=0.07:0.08:3", "--sim-set", "step_s=1e-3"], ["--sim-set needs --simulate"]),
+    (["sweep", "--vary", "coil_radius_m=0.07,0.08", "--workers", "0"], ["--workers"]),
+    (["sweep", "--vary", "coil_radius_m=0.07,0.08", "--scheduler", "localhost:8786"], ["tcp://HOST:PORT"]),
+    (["sweep", "--vary", "coil_radius_m=0.07,0.08", "--set", "batten_pitch_m=-1"], ["batten_pitch_m"]),
+    (["sweep"], ["--vary"]),
+    (["sensitivity", "--range", "coil_radius_m=0.08:0.07"], ["LO < HI"]),
+    (["sensitivity", "--range", "coil_radius_m=2%", "--samples", "100"], ["power of 2"]),
+    (["sensitivity", "--range", "number_of_bays=5:10"], ["real-valued"]),
+    (["uncertainty", "--tolerance", "coil_radius_m=gauss:1"], ["normal:SD"]),
+    (["uncertainty", "--tolerance", "coil_radius_m=normal:0.5e-3", "--samples", "1"], ["--samples 1"]),
+    (["design", "--target-force", "12", "--free", "number_of_bays"], ["real-valued design field"]),
+    (["design", "--target-force", "12", "--free", "coil_radius_m", "--bounds", "0.07"], ["--bounds"]),
+])
+def test_bad_input_is_one_line_on_stderr_exit_2(capsys, argv, fragments):
+    _one_line_error(capsys, argv, *fragments)
+
+
+@needs_solver
+def test_sweep_writes_rows_plot_and_resumes(capsys, tmp_path):
+    argv = ["sweep", "--vary", "coil_radius_m=0.07:0.08:3", "--vary", "twist_rule=per_rod,zero",
+            "--out", str(tmp_path), "--workers", "2", "--no-progress", "--json"]
+    assert main(argv) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["runs"] == 6 and summary["computed"] == 6
+    with open(tmp_path / "results.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [(r["coil_radius_m"], r["twist_rule"]) for r in rows] == [
+        (r, t) for r in ("0.07", "0.075", "0.08") for t in ("per_rod", "zero")]
+    from analytic import SolverOptions, load_preset, solve
+
+    for row in rows:
+        if row["status"] == "ok":
+            design = load_preset("sss1").replace(coil_radius_m=float(row["coil_radius_m"]))
+            expected = solve(design, SolverOptions.from_strings({"twist_rule": row["twist_rule"]}))
+            assert float(row["lanyard_tension_N"]) == expected.lanyard_tension_N
+        else:
+            assert row["error"]
+    assert (tmp_path / "fl_vs_coil_radius_m.png").exists() and (tmp_path / "fl_vs_twist_rule.png").exists()
+    assert main(argv) == 0
+    assert json.loads(capsys.readouterr().out)["computed"] == 0
+    changed = argv.copy()
+    changed[2] = "coil_radius_m=0.07:0.08:4"
+    _one_line_error(capsys, changed, "holds a different campaign")
+
+
+@needs_solver
+def test_sweep_on_a_dask_cluster(capsys, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False, protocol="tcp://",
+                                  dashboard_address=None) as cluster:
+        code = main(["sweep", "--vary", "coil_radius_m=0.07,0.08", "--out", str(tmp_path),
+                     "--scheduler", cluster.scheduler_address, "--no-progress", "--json"])
+    assert code == 0 and json.loads(capsys.readouterr().out)["computed"] == 2
+
+
+@needs_solver
+def test_sensitivity_and_uncertainty_commands(capsys, tmp_path):
+    assert main(["sensitivity", "--range", "coil_radius_m=2%", "--range", "batten_pitch_m=2%", "--samples", "16",
+                 "--out", str(tmp_path / "s"), "--workers", "1", "--no-progress", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert set(report["indices"]) == {"coil_radius_m", "batten_pitch_m"} and report["runs"] == 16 * 4
+    assert main(["uncertainty", "--tolerance", "coil_radius_m=normal:0.5e-3", "--samples", "40",
+                 "--out", str(tmp_path / "u"), "--workers", "1", "--no-progress", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["runs"] == 40 and report["p05_N"] <= report["mean_N"] <= report["p95_N"]
+    assert (tmp_path / "u" / "histogram.png").exists()
+
+
+@needs_solver
+def test_design_inversion_round_trip_and_out_of_reach(capsys, tmp_path):
+    from analytic import load_preset, solve
+
+    target = solve(load_preset("sss1").replace(batten_pitch_m=0.1)).lanyard_tension_N
+    assert main(["design", "--target-force", repr(target), "--free", "batten_pitch_m", "--bounds", "0.08:0.12",
+                 "--save", str(tmp_path / "found.toml"), "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["value"] == pytest.approx(0.1, rel=1e-6)
+    from analytic.design import load_toml
+
+    assert load_toml(tmp_path / "found.toml").batten_pitch_m == result["value"]
+    _one_line_error(capsys, ["design", "--target-force", "1e6", "--free", "batten_pitch_m", "--bounds", "0.08:0.12"],
+                    "out of reach", "batten_pitch_m in [0.08, 0.12]")
