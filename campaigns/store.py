@@ -114,9 +114,20 @@ class Store:
         self.close()
 
     # --- runs ----------------------------------------------------------------------------------
+    def _stored(self) -> dict[str, dict[str, Any]]:
+        """Run id -> row of every readable row file; an unreadable one (possible only after a power loss or
+        OS crash, since rows are not fsynced) is removed so that its run is computed again."""
+        rows = {}
+        for path in sorted(self.runs_dir.glob("r*.json")):
+            try:
+                rows[path.stem] = json.loads(path.read_text(encoding="utf-8"))
+            except (json.JSONDecodeError, UnicodeDecodeError):
+                path.unlink()
+        return rows
+
     def finished(self) -> set[str]:
         """Run ids whose row is stored."""
-        return {p.stem for p in self.runs_dir.glob("r*.json")}
+        return set(self._stored())
 
     def write(self, row: dict[str, Any], files: dict[str, bytes] | None = None) -> None:
         """Store one finished run: its files first (moved in whole), then its row (the commit)."""
@@ -136,11 +147,7 @@ class Store:
     def rows(self) -> list[dict[str, Any]]:
         """Every stored row of this campaign, in run order."""
         wanted = {run_id for run_id, _ in self.campaign.runs()}
-        rows = []
-        for path in sorted(self.runs_dir.glob("r*.json")):
-            if path.stem in wanted:
-                rows.append(json.loads(path.read_text(encoding="utf-8")))
-        return rows
+        return [row for run_id, row in self._stored().items() if run_id in wanted]
 
     def write_csv(self, rows: list[dict[str, Any]] | None = None) -> Path:
         """Rebuild ``results.csv``: run id, inputs, outputs, status, error, wall time (one row per run)."""

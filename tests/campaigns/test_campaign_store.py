@@ -85,3 +85,19 @@ def test_files_of_a_run_are_stored_before_its_row(tmp_path):
         assert store.finished() == {"r000001"}
     assert (tmp_path / "runs" / "r000001" / "sub" / "timeseries.csv").read_bytes() == b"t\n0\n"
     assert not [p for p in (tmp_path / "runs").iterdir() if p.name.startswith(".")]  # no temp files left
+
+
+def test_unreadable_row_file_is_computed_again(tmp_path):
+    campaigns.sweep(["x=0:1:3"], model=MODEL, out=tmp_path, workers=1, progress=False, plots=False)
+    (tmp_path / "runs" / "r000001.json").write_bytes(b"")  # what a crash before write-back can leave
+    again = campaigns.sweep(["x=0:1:3"], model=MODEL, out=tmp_path, workers=1, progress=False, plots=False)
+    assert (again.computed, again.skipped) == (1, 2)
+    assert [float(r["lanyard_tension_N"]) for r in _rows(tmp_path)] == [3.0, 4.0, 5.0]
+
+
+def test_progress_bar_shows_done_failed_and_time_left(tmp_path, capsys):
+    campaigns.sweep(["x=-1:1:3"], model=FAILING, out=tmp_path, workers=1, progress=True, plots=False)
+    err = capsys.readouterr().err
+    final = err.replace("\r", "\n").strip().splitlines()[-1]
+    assert "3/3" in final and "failed=1" in final
+    assert "<" in final  # tqdm's "elapsed<remaining" time-left field
