@@ -1,0 +1,69 @@
+"""The --simulate path of a campaign, with a stand-in for exudyn_mast.simulate (the plumbing only:
+F_L is the summary's phase-B mean, settings reach the config, the run's files land in runs/<id>/)."""
+
+import csv
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+import campaigns
+import exudyn_mast
+from analytic.errors import DesignError
+
+
+@dataclass(frozen=True)
+class FakeConfig:
+    speed_m_per_s: float = 0.03
+    elements_per_bay: int = 4
+    duration_s: float | None = None
+
+
+class FakeResult:
+    def __init__(self, design, config):
+        mean = 10.0 + 100.0 * config.speed_m_per_s + design.coil_radius_m
+        self.summary = {"phase_b_mean_N": mean, "phase_b_min_N": mean - 1, "phase_b_max_N": mean + 1,
+                        "energy_balance": {"relative_residual": 0.01}, "elements": config.elements_per_bay}
+
+    def write(self, out_dir):
+        Path(out_dir, "summary.json").write_text(json.dumps(self.summary))
+        Path(out_dir, "timeseries.csv").write_text("time_s,lanyard_tension_N\n0,1\n")
+
+
+def fake_simulate(design, config):
+    if config.speed_m_per_s > 0.05:
+        raise RuntimeError("step size below min_step_s at t = 1.2 s")
+    return FakeResult(design, config)
+
+
+@pytest.fixture
+def fake_simulation(monkeypatch):
+    monkeypatch.setattr(exudyn_mast, "simulate", fake_simulate, raising=False)
+    monkeypatch.setattr(exudyn_mast, "SimulationConfig", FakeConfig, raising=False)
+
+
+def test_simulation_points_store_the_phase_b_mean_and_the_run_files(fake_simulation, tmp_path):
+    result = campaigns.sweep(["speed_m_per_s=0.01,0.03,0.06", "coil_radius_m=0.075"], simulate=True,
+                             config={"elements_per_bay": 8}, out=tmp_path, workers=1, progress=False)
+    with open(tmp_path / "results.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [r["status"] for r in rows] == ["ok", "ok", "failed"]
+    assert float(rows[0]["lanyard_tension_N"]) == pytest.approx(11.075)
+    assert float(rows[1]["phase_b_max_N"]) == pytest.approx(14.075)
+    assert rows[2]["error"] == "RuntimeError: step size below min_step_s at t = 1.2 s"
+    summary = json.loads((tmp_path / "runs" / "r000001" / "summary.json").read_text())
+    assert summary["elements"] == 8  # the --sim-set value reached the config
+    assert (tmp_path / "runs" / "r000000" / "timeseries.csv").exists()
+    assert not (tmp_path / "runs" / "r000002").exists()
+    assert result.campaign.definition()["model"]["config"] == {"elements_per_bay": 8}
+
+
+def test_unknown_simulation_setting_and_option_with_simulate_are_refused(fake_simulation, tmp_path):
+    with pytest.raises(DesignError, match="unknown simulation setting 'step'"):
+        campaigns.sweep(["coil_radius_m=0.07,0.08"], simulate=True, config={"step": 1}, out=tmp_path, workers=1)
+    with pytest.raises(DesignError, match="no effect with --simulate"):
+        campaigns.sweep(["coil_radius_m=0.07,0.08"], simulate=True, options={"twist_rule": "zero"}, out=tmp_path,
+                        workers=1)
+    with pytest.raises(DesignError, match="unknown field or simulation setting 'twist_rule'"):
+        campaigns.sweep(["twist_rule=zero,per_rod"], simulate=True, out=tmp_path, workers=1)
