@@ -17,6 +17,9 @@ from analytic.errors import DesignError
 
 Kind = Literal["design", "option", "config", "input"]
 
+#: columns of every results row, so never input names
+RESERVED = ("run_id", "lanyard_tension_N", "status", "error", "wall_time_s")
+
 #: solver option names of CONTRIBUTING.md, used only while ``analytic.SolverOptions`` is not importable
 _FALLBACK_OPTIONS = {"twist_rule": ("str", False), "torque_rule": ("str", False), "slope_rule": ("str", False),
                      "exit_slope": ("str", False), "diagonal": ("str", False),
@@ -107,6 +110,8 @@ def resolve(name: str, mode: str) -> Parameter:
     ``function`` campaign (a user's own Python model) takes any name as a float input.
     """
     design_types = {f.name: _type_name(f.type)[0] for f in dataclasses.fields(MastDesign)}
+    if name in RESERVED:
+        raise DesignError(f"{name!r} is a results column and cannot be an input name")
     if mode == "function":
         return Parameter(name, "input", "float")
     if name in design_types:

@@ -69,3 +69,8 @@ def test_hash_is_stable_across_processes_and_changes_with_the_definition():
     assert campaign.hash != sweep_campaign(["y=1,2", "x=0:1:5"], model=MODEL)[0].hash
     other_model = "tests.campaigns.campaign_models:linear"
     assert campaign.hash != sweep_campaign(["x=0:1:5", "y=1,2"], model=other_model)[0].hash
+
+
+def test_results_columns_cannot_be_input_names():
+    with pytest.raises(DesignError, match="results column"):
+        parse_axis("status=1,2", "function")
