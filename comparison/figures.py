@@ -54,9 +54,13 @@ def force_figure(sim: SimulationResults, table: Table2, paper: PaperTable2, ener
         ax.fill_between([a, c], r.range_min_N, r.range_max_N, color=colour, alpha=0.18, zorder=1,
                         label=f"paper {r.method.lower()}, phase-B range {r.range_min_N:g}-{r.range_max_N:g} N",
                         gid=f"{row_id}_band")
+    if sim.tension_min_N is not None:
+        ax.fill_between(sim.time_s, sim.tension_min_N, sim.tension_max_N, color="tab:blue", alpha=0.3, lw=0,
+                        zorder=2, label="this project: simulation, min-max within each output sample",
+                        gid="simulation_envelope")
     ax.plot(sim.time_s, sim.lanyard_tension_N, color="tab:blue", lw=0.8, zorder=3,
             label=f"this project: Exudyn simulation ({sim.tension_file})", gid="simulation_tension")
-    ax.plot([a, c], [sim.phase_b_mean_N] * 2, color="tab:blue", ls="--", lw=1.5, zorder=4,
+    ax.plot([a, sim.phase_b_stats_end_s], [sim.phase_b_mean_N] * 2, color="tab:blue", ls="--", lw=1.5, zorder=4,
             label=f"this project: simulation phase-B mean {sim.phase_b_mean_N:.3f} N", gid="simulation_mean")
     ax.axhline(paper.numerical.mean_N, color="black", ls=":", lw=1.5, zorder=4,
                label=f"paper: numerical {paper.numerical.mean_N:g} N", gid="paper_numerical")

@@ -26,6 +26,7 @@ SUMMARY_FILE = "summary.json"
 TENSION_FILES = ("timeseries.csv", "tension_downsampled.csv")  # first one present is read
 PROFILE_FILE = "transition_profile.csv"
 TENSION_COLUMNS = ("time_s", "lanyard_tension_N")
+ENVELOPE_COLUMNS = ("lanyard_tension_min_N", "lanyard_tension_max_N")  # optional (downsampled history)
 PROFILE_COLUMNS = ("arc_length_m", "helical_angle_deg")
 SUMMARY_NUMBERS = ("speed_m_per_s", "phase_a_end_s", "phase_c_start_s", "phase_b_min_N", "phase_b_max_N",
                    "phase_b_mean_N", "period_per_bay_s")
@@ -46,6 +47,8 @@ class SimulationResults:
     lanyard_tension_N: np.ndarray
     profile_arc_length_m: np.ndarray
     profile_helical_angle_deg: np.ndarray
+    tension_min_N: np.ndarray | None = None  # per-sample min/max of a downsampled history, if given
+    tension_max_N: np.ndarray | None = None
 
     @property
     def phase_a_end_s(self) -> float:
@@ -54,6 +57,13 @@ class SimulationResults:
     @property
     def phase_c_start_s(self) -> float:
         return float(self.summary["phase_c_start_s"])
+
+    @property
+    def phase_b_stats_end_s(self) -> float:
+        """End of the window the phase-B statistics use (whole bay periods from phase_a_end_s, optional key
+        ``phase_b_stats_end_s``; phase_c_start_s when the summary does not give it)."""
+        value = self.summary.get("phase_b_stats_end_s")
+        return self.phase_c_start_s if value is None else float(value)
 
     @property
     def phase_b_min_N(self) -> float:
@@ -72,9 +82,10 @@ class SimulationResults:
         return (SUMMARY_FILE, self.tension_file, PROFILE_FILE)
 
     def phase_b_mean_from_history_N(self) -> float:
-        """Time-averaged tension over phase B recomputed from the history file (a consistency check)."""
+        """Time-averaged tension over the phase-B statistics window recomputed from the history file
+        (a consistency check of summary.json; a downsampled history gives a slightly different value)."""
         t, f = self.time_s, self.lanyard_tension_N
-        inside = (t >= self.phase_a_end_s) & (t <= self.phase_c_start_s)
+        inside = (t >= self.phase_a_end_s) & (t <= self.phase_b_stats_end_s)
         tb, fb = t[inside], f[inside]
         if tb.size < 2 or tb[-1] <= tb[0]:
             return float(np.mean(fb))
@@ -114,12 +125,21 @@ def _check_summary(path: Path, s: dict[str, Any]) -> None:
     bays = s.get("bays")
     if isinstance(bays, bool) or not isinstance(bays, int) or bays < 1:
         _fail(path, f"key 'bays' = {bays!r} is invalid: allowed an integer >= 1")
+    if s.get("phase_a_end_s", 0.0) is None or s.get("phase_b_mean_N", 0.0) is None:
+        _fail(path, f"phase B was not reached in this run (phase_a_end_s/phase_b_mean_N are null; failure: "
+                    f"{s.get('failure')!r}): allowed a run whose transition zone formed")
     values = {k: _number(path, s, k) for k in SUMMARY_NUMBERS}
     if values["speed_m_per_s"] <= 0.0:
         _fail(path, f"key 'speed_m_per_s' = {values['speed_m_per_s']!r} is out of range: allowed > 0")
     if not values["phase_a_end_s"] < values["phase_c_start_s"]:
         _fail(path, f"key 'phase_a_end_s' = {values['phase_a_end_s']!r} is out of range: "
                     f"allowed < phase_c_start_s = {values['phase_c_start_s']!r}")
+    end = s.get("phase_b_stats_end_s")
+    if end is not None:
+        end = _number(path, s, "phase_b_stats_end_s")
+        if not values["phase_a_end_s"] < end <= values["phase_c_start_s"] + 1e-9:
+            _fail(path, f"key 'phase_b_stats_end_s' = {end!r} is out of range: allowed phase_a_end_s < "
+                        f"phase_b_stats_end_s <= phase_c_start_s = {values['phase_c_start_s']!r}")
     lo, mean, hi = values["phase_b_min_N"], values["phase_b_mean_N"], values["phase_b_max_N"]
     if not lo <= mean <= hi:
         _fail(path, f"key 'phase_b_mean_N' = {mean!r} is out of range: allowed phase_b_min_N = {lo!r} "
@@ -176,6 +196,18 @@ def _read_columns(path: Path, columns: tuple[str, ...]) -> dict[str, np.ndarray]
     return {c: out[:, j] for j, c in enumerate(columns)}
 
 
+def _header(path: Path) -> list[str]:
+    with path.open(newline="", encoding="utf-8") as handle:
+        return [name.strip() for name in next(csv.reader(handle), [])]
+
+
+def _envelope(path: Path) -> tuple[np.ndarray | None, np.ndarray | None]:
+    if not all(c in _header(path) for c in ENVELOPE_COLUMNS):
+        return None, None
+    cols = _read_columns(path, ENVELOPE_COLUMNS)
+    return cols[ENVELOPE_COLUMNS[0]], cols[ENVELOPE_COLUMNS[1]]
+
+
 def _tension(folder: Path, s: dict[str, Any]) -> tuple[str, np.ndarray, np.ndarray]:
     name = next((n for n in TENSION_FILES if (folder / n).is_file()), None)
     if name is None:
@@ -207,9 +239,11 @@ def read_results(folder: str | Path) -> SimulationResults:
     if not profile_path.is_file():
         _fail(profile_path, f"file is missing: allowed columns {', '.join(PROFILE_COLUMNS)}")
     profile = _read_columns(profile_path, PROFILE_COLUMNS)
+    low, high = _envelope(folder / tension_file)
     return SimulationResults(folder=folder, summary=summary, design=design, tension_file=tension_file,
                              time_s=t, lanyard_tension_N=f, profile_arc_length_m=profile["arc_length_m"],
-                             profile_helical_angle_deg=profile["helical_angle_deg"])
+                             profile_helical_angle_deg=profile["helical_angle_deg"], tension_min_N=low,
+                             tension_max_N=high)
 
 
 def committed_run_folder() -> Path:

@@ -16,6 +16,7 @@ from comparison import figures
 from comparison.paper_data import load_paper_table2
 from comparison.results_reader import read_results
 from comparison.table import NumericalRun, build_table2
+from tests.comparison.synthetic import write_synthetic_results
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
@@ -73,6 +74,18 @@ def test_force_figure_has_the_tension_numerical_lines_bands_phases_and_energy_bo
         assert (patch.get_x(), patch.get_x() + patch.get_width()) == pytest.approx((a, b))
     labels = fig.axes[0].get_legend_handles_labels()[1]
     assert any("energy bound" in lab for lab in labels) and any("paper test" in lab for lab in labels)
+
+
+def test_a_downsampled_history_draws_its_min_max_envelope(tmp_path, solution, design):
+    write_synthetic_results(tmp_path / "run", tension_file="tension_downsampled.csv")
+    sim = read_results(tmp_path / "run")
+    paper = load_paper_table2()
+    fig = figures.force_figure(sim, build_table2(paper, [NumericalRun({}, solution)], design, sim), paper,
+                               design.energy_bound_N)
+    envelope = artists(fig)["simulation_envelope"]
+    xy = np.vstack([p.vertices for p in envelope.get_paths()])
+    assert xy[:, 1].min() == pytest.approx(sim.tension_min_N.min())
+    assert xy[:, 1].max() == pytest.approx(sim.tension_max_N.max())
 
 
 def test_force_png_is_valid_and_shows_the_phase_shades_and_the_paper_band(tmp_path, sim, solution, design):

@@ -36,6 +36,14 @@ def test_reads_the_committed_run_layout_with_a_downsampled_tension_file(tmp_path
     sim = read_results(tmp_path / "run")
     assert sim.tension_file == "tension_downsampled.csv"
     assert sim.files == ("summary.json", "tension_downsampled.csv", "transition_profile.csv")
+    np.testing.assert_allclose(sim.tension_max_N - sim.tension_min_N, 0.6)
+    assert read_results(tmp_path / "run").phase_b_mean_from_history_N() == pytest.approx(sim.phase_b_mean_N)
+
+
+def test_a_full_history_has_no_envelope_and_the_stats_window_is_read(synthetic_results):
+    sim = read_results(synthetic_results)
+    assert sim.tension_min_N is None and sim.tension_max_N is None
+    assert sim.phase_a_end_s < sim.phase_b_stats_end_s <= sim.phase_c_start_s
 
 
 def _edit_summary(**changes):
@@ -76,6 +84,8 @@ MALFORMED = {
     "bays zero": (_edit_summary(bays=0), "bays"),
     "speed negative": (_edit_summary(speed_m_per_s=-0.03), "speed_m_per_s"),
     "phases reversed": (_edit_summary(phase_a_end_s=50.0), "phase_a_end_s"),
+    "phase B not reached": (_edit_summary(phase_a_end_s=None, phase_b_mean_N=None), "phase B was not reached"),
+    "stats window past C": (_edit_summary(phase_b_stats_end_s=45.0), "phase_b_stats_end_s"),
     "energy key missing": (_edit_summary(energy_balance__dissipated_J=_DELETE), "energy_balance.dissipated_J"),
     "provenance missing": (_edit_summary(provenance=_DELETE), "provenance"),
     "design field bad": (_edit_summary(design__coil_radius_m=-1.0), "coil_radius_m"),
