@@ -6,12 +6,13 @@ This is what ``exudyn-mast table2`` runs (:mod:`exudyn_mast.cli.table2` only par
 from __future__ import annotations
 
 import dataclasses
+import inspect
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from analytic.design import MastDesign, to_dict
-from analytic.errors import DesignError, MastError
+from analytic.errors import DesignError, MastError, SolverError
 from analytic.presets import load_preset
 from comparison import figures
 from comparison.paper_data import load_paper_table2
@@ -64,7 +65,8 @@ def _config_value(config_class: type, name: str, text: str) -> Any:
     return text
 
 
-def simulate_preset(preset: str, out_dir: Path, settings: dict[str, str] | None = None) -> SimulationResults:
+def simulate_preset(preset: str, out_dir: Path, settings: dict[str, str] | None = None,
+                    command: str = "") -> SimulationResults:
     """Run the Exudyn simulation of a preset (imported lazily), write it under ``out_dir`` and read it back.
 
     ``settings`` (``--sim-set NAME=VALUE``) change fields of the default ``exudyn_mast.SimulationConfig``.
@@ -76,21 +78,30 @@ def simulate_preset(preset: str, out_dir: Path, settings: dict[str, str] | None 
     except (ImportError, AttributeError) as exc:
         raise MastError(f"--simulate {preset}: the Exudyn simulation is not available ({exc})") from None
     changes = {k: _config_value(config_class, k, v) for k, v in (settings or {}).items()}
-    result = simulate(design, config_class(**changes))
+    config = config_class(**changes)
     folder = Path(out_dir) / f"simulation_{preset}"
+    takes_command = "command" in inspect.signature(simulate).parameters
+    try:
+        result = simulate(design, config, command=command) if takes_command else simulate(design, config)
+    except SolverError as exc:  # keep what was computed, then report in one line
+        partial = getattr(exc, "result", None)
+        if partial is not None:
+            partial.write(folder)
+            raise SolverError(f"{exc} (partial run written to {folder})") from None
+        raise
     result.write(folder)
     return read_results(folder)
 
 
 def choose_simulation(sim_results: str | Path | None, simulate: str | None, out_dir: Path,
-                      sim_settings: dict[str, str] | None = None) -> SimulationChoice:
+                      sim_settings: dict[str, str] | None = None, command: str = "") -> SimulationChoice:
     if sim_results is not None and simulate is not None:
         raise MastError("give either --sim-results DIR or --simulate PRESET, not both")
     if sim_settings and simulate is None:
         raise DesignError("--sim-set is allowed only with --simulate PRESET")
     if simulate is not None:
         how = " ".join([f"--simulate {simulate}"] + [f"--sim-set {k}={v}" for k, v in (sim_settings or {}).items()])
-        return SimulationChoice(simulate_preset(simulate, out_dir, sim_settings), how, False)
+        return SimulationChoice(simulate_preset(simulate, out_dir, sim_settings, command), how, False)
     if sim_results is not None:
         return SimulationChoice(read_results(sim_results), "--sim-results", False)
     return SimulationChoice(read_committed_run(), "committed run", True)
@@ -115,7 +126,7 @@ def table2_report(out_dir: str | Path, command: str, sim_results: str | Path | N
                   sim_settings: dict[str, str] | None = None) -> Table2Report:
     """Build Table 2 and write the report files and figures into ``out_dir``."""
     out = Path(out_dir)
-    choice = choose_simulation(sim_results, simulate, out, sim_settings)
+    choice = choose_simulation(sim_results, simulate, out, sim_settings, command)
     sim, design, paper = choice.results, choice.results.design, load_paper_table2()
     runs = solve_numerical(design, list(option_sets or []))
     folder = _display(committed_run_folder() if choice.is_default else sim.folder)
