@@ -72,6 +72,10 @@ class Provenance:
         return f"`{self.sim_folder}` ({self.sim_how}; {made})"
 
 
+def _g(value: Any) -> str:
+    return f"{value:.5g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
+
+
 def _range_text(lo: float | None, hi: float | None) -> str:
     return "-" if lo is None or hi is None else f"{lo:.3f} ~ {hi:.3f}"
 
@@ -83,11 +87,25 @@ def _error_text(table: Table2, row_id: str, ref_id: str) -> str:
     return f"{shown(cell.percent)} {'✓' if cell.within_criterion else '✗'}"
 
 
+def headline(table: Table2) -> str:
+    """One sentence: this project's default F_L and simulation mean against the paper's numerical value."""
+    paper, ours = table.row("paper_numerical"), table.row("project_numerical")
+    parts = [f"This project's numerical F_L is {ours.mean_N:.3f} N (paper {paper.mean_N:.3f} N, Eq. (11) "
+             f"{_error_text(table, ours.id, paper.id)})"]
+    sim = next((r for r in table.rows if r.id == "project_simulation"), None)
+    if sim is not None:
+        span = _range_text(sim.range_min_N, sim.range_max_N)
+        parts.append(f"its simulated phase-B mean is {sim.mean_N:.3f} N (range {span} N; Eq. (11) "
+                     f"{_error_text(table, sim.id, ours.id)} against this project's numerical value, "
+                     f"{_error_text(table, sim.id, paper.id)} against the paper's)")
+    return "; ".join(parts) + "."
+
+
 def markdown(table: Table2, prov: Provenance, extra: dict[str, Any]) -> str:
     refs = table.references
     head = ["Method", "Origin", "Value range (N)", "Average value (N)"]
     head += [f"Eq. (11) vs {r.label} {r.mean_N:.3f} N" for r in refs]
-    lines = ["# Table 2 regenerated: axial deployment force in phase B", "",
+    lines = ["# Table 2 regenerated: axial deployment force in phase B", "", headline(table), "",
              f"Made by `{prov.command}` (exudyn-mast {prov.package_version}) on {prov.date_utc}.",
              f"Design: {prov.design_note}.",
              f"Simulation results: {prov.sim_sentence()}.", "",
@@ -104,8 +122,10 @@ def markdown(table: Table2, prov: Provenance, extra: dict[str, Any]) -> str:
               f"- Energy bound on the mean lanyard force: {eb['bound_N']:.3f} N = strain energy released per "
               f"bay {eb['strain_energy_per_bay_J']:.5g} J / travel per bay (t - h1) {eb['travel_per_bay_m']:.5g} m "
               "(`MastDesign.energy_bound_N`).",
+              *[f"- {row.label}: {row.mean_N:.3f} N, {100.0 * row.mean_N / eb['bound_N']:.1f} % of the bound "
+                f"({eb['bound_N'] - row.mean_N:+.3f} N margin)" for row in table.rows if row.origin != "paper"],
               f"- Simulation energy balance (summary.json `energy_balance`): " +
-              ", ".join(f"{k} = {v:.5g}" for k, v in eb["simulation"].items()) + ".",
+              ", ".join(f"{k} = {_g(v)}" for k, v in eb["simulation"].items()) + ".",
               f"- Simulation phase-B mean recomputed from `{extra['tension_file']}`: "
               f"{extra['phase_b_mean_from_history_N']:.3f} N (summary.json: {extra['phase_b_mean_N']:.3f} N).",
               "", "## Eq. (11) on the paper's own figures", ""]
