@@ -1,0 +1,43 @@
+"""Stowed geometry: each longeron coiled as a helix on the coiling cylinder (paper Section 2.1, Figure 5).
+
+A longeron point at arc length s has azimuth psi(s) = psi_j + s sin(theta_coil)/R (Eq. (1) with a
+constant helical angle) and height z(s) = s cos(theta_coil), so that one bay (arc length t) rises h1.
+The material frame is (tangent T, radial e_r, T x e_r): its twist rate about T is the torsional
+curvature omega = sin(theta) cos(theta)/R of Eq. (5) (d(phi)/ds = 0).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from analytic.design import LONGERONS, MastDesign
+
+
+def longeron_azimuth0(j: int) -> float:
+    """Azimuth of longeron j at the bottom plate: the three longerons are 120 deg apart."""
+    return 2.0 * math.pi * j / LONGERONS
+
+
+def coiled_point(design: MastDesign, j: int, s: float) -> tuple[np.ndarray, np.ndarray]:
+    """Position and material frame (columns T, e_r, T x e_r) of longeron j at arc length s, coiled."""
+    th = design.theta_coil_rad
+    psi = longeron_azimuth0(j) + s * math.sin(th) / design.coil_radius_m
+    er = np.array([math.cos(psi), math.sin(psi), 0.0])
+    epsi = np.array([-math.sin(psi), math.cos(psi), 0.0])
+    ez = np.array([0.0, 0.0, 1.0])
+    tangent = math.sin(th) * epsi + math.cos(th) * ez
+    frame = np.column_stack([tangent, er, np.cross(tangent, er)])
+    return design.coil_radius_m * er + s * math.cos(th) * ez, frame
+
+
+def deployed_diagonal_length(design: MastDesign) -> float:
+    """Length of a taut diagonal in the deployed zone: face width R sqrt(3) by bay height t."""
+    return math.hypot(design.batten_pitch_m, math.sqrt(3.0) * design.coil_radius_m)
+
+
+def helical_angle_rad(tangent: np.ndarray) -> float:
+    """Helical angle theta: angle between the longeron tangent and the mast axis (paper Figure 4)."""
+    t = np.asarray(tangent, dtype=float)
+    return math.acos(max(-1.0, min(1.0, abs(t[2]) / float(np.linalg.norm(t)))))

@@ -1,0 +1,30 @@
+"""Integrator settings: implicit generalized-alpha, sparse LU, adaptive step, one thread (issue 3 facts)."""
+
+from __future__ import annotations
+
+from exudyn_mast.config import SimulationConfig
+
+
+def dynamic_settings(config: SimulationConfig, start_s: float, end_s: float):
+    import exudyn as exu
+
+    s = exu.SimulationSettings()
+    ti = s.timeIntegration
+    ti.startTime, ti.endTime = float(start_s), float(end_s)
+    ti.numberOfSteps = max(1, int(round((end_s - start_s) / config.step_s)))
+    ti.initialStepSize = config.step_s
+    ti.minimumStepSize = config.min_step_s
+    ti.adaptiveStep = True
+    ti.generalizedAlpha.spectralRadius = config.spectral_radius
+    ti.newton.useModifiedNewton = not config.full_newton
+    ti.newton.modifiedNewtonJacUpdatePerStep = True  # plain modified Newton diverged from the coil
+    ti.newton.relativeTolerance = config.newton_relative_tolerance
+    ti.newton.absoluteTolerance = 1e-10
+    ti.verboseMode = 0
+    s.linearSolver.solverType = exu.LinearSolverType.EigenSparse
+    s.parallel.numberOfThreads = 1
+    s.linearSolverSettings.reuseAnalyzedPattern = config.reuse_pattern
+    s.solutionSettings.writeSolutionToFile = False
+    s.solutionSettings.sensorsWritePeriod = config.step_s * 1e-3  # every step
+    s.displayComputationTime = False
+    return s
