@@ -115,7 +115,9 @@ def markdown(table: Table2, prov: Provenance, extra: dict[str, Any]) -> str:
         cells += [_error_text(table, row.id, r.id) for r in refs]
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", f"Eq. (11): (F - F_numerical) / F_numerical x 100 %; ✓ |error| < {table.criterion_percent:g} % "
-              "(the paper's criterion, Section 4.3), ✗ otherwise.", "", "## Where each number came from", ""]
+              "(the paper's criterion, Section 4.3), ✗ otherwise."]
+    lines += [""] + [f"- {note}" for note in table.notes] if table.notes else []
+    lines += ["", "## Where each number came from", ""]
     lines += [f"- **{row.label}**: {row.source}." for row in table.rows]
     eb = extra["energy"]
     lines += ["", "## Energy balance", "",
@@ -165,6 +167,7 @@ def as_json(table: Table2, prov: Provenance, extra: dict[str, Any]) -> dict[str,
             "criterion_percent": table.criterion_percent,
             "rows": [asdict(r) for r in table.rows],
             "eq11_errors": [asdict(e) for e in table.errors],
+            "notes": list(table.notes),
             **extra}
 
 

@@ -140,7 +140,8 @@ def table2_report(out_dir: str | Path, command: str, sim_results: str | Path | N
                       design_note=_design_note(design))
     extra = {
         "design": to_dict(design),
-        "numerical": [{"options_asked": r.option_text, "solution": r.solution.to_dict()} for r in runs],
+        "numerical": [{"options_asked": r.option_text, "failure": r.failure,
+                       "solution": None if r.solution is None else r.solution.to_dict()} for r in runs],
         "energy": {"bound_N": design.energy_bound_N, "bound_from_solve_N": float(default.energy_bound_N),
                    "strain_energy_per_bay_J": design.strain_energy_released_per_bay_J,
                    "travel_per_bay_m": design.travel_per_bay_m,
@@ -152,4 +153,4 @@ def table2_report(out_dir: str | Path, command: str, sim_results: str | Path | N
     }
     paths = write_report(out, table, prov, extra)
     paths.update({name: out / name for name in FIGURE_FILES})
-    return Table2Report(table=table, provenance=prov, paths=paths, simulation=sim, solutions=[r.solution for r in runs])
+    return Table2Report(table=table, provenance=prov, paths=paths, simulation=sim, solutions=[r.solution for r in runs if r.solution is not None])

@@ -48,10 +48,12 @@ class ErrorCell:
 
 @dataclass(frozen=True)
 class NumericalRun:
-    """One call of the analytic solver: the option text asked for and the solution it returned."""
+    """One call of the analytic solver: the option text asked for and the solution it returned, or the
+    one-line reason why it has none (``analytic.NoRootError`` for an option combination)."""
 
     option_text: dict[str, str]
-    solution: Any  # analytic TransitionZoneSolution
+    solution: Any  # analytic TransitionZoneSolution, or None when not solved
+    failure: str | None = None
 
     @property
     def name(self) -> str:
@@ -80,10 +82,13 @@ def solve_numerical(design: MastDesign, option_sets: list[dict[str, str]]) -> li
     """F_L of the analytic method for the default options and each option combination (CLI text)."""
     import analytic
 
-    runs = [NumericalRun({}, analytic.solve(design))]
+    runs = [NumericalRun({}, analytic.solve(design))]  # the default must solve: its error stops the report
     for text in option_sets:
         options = analytic.SolverOptions.from_strings(dict(text))
-        runs.append(NumericalRun(dict(text), analytic.solve(design, options)))
+        try:
+            runs.append(NumericalRun(dict(text), analytic.solve(design, options)))
+        except analytic.NoRootError as exc:  # reported beside the table, not a row
+            runs.append(NumericalRun(dict(text), None, str(exc)))
     return runs
 
 
@@ -96,6 +101,8 @@ def paper_rows(paper: PaperTable2) -> list[Table2Row]:
 def numerical_rows(runs: list[NumericalRun], design: MastDesign) -> list[Table2Row]:
     rows = []
     for i, run in enumerate(runs):
+        if run.solution is None:
+            continue
         row_id = "project_numerical" if i == 0 else f"project_numerical_{i}"
         method = "Numerical" if i == 0 else f"Numerical [{run.name}]"
         options = run.solution.to_dict().get("options")
@@ -129,4 +136,5 @@ def build_table2(paper: PaperTable2, runs: list[NumericalRun], design: MastDesig
     if sim is not None:
         rows.append(simulation_row(sim, sim_where or str(sim.folder)))
     crit = paper.criterion_percent
-    return Table2(rows=tuple(rows), errors=tuple(eq11_errors(rows, crit)), criterion_percent=crit)
+    notes = tuple(f"Numerical [{r.name}]: not solved: {r.failure}" for r in runs if r.solution is None)
+    return Table2(rows=tuple(rows), errors=tuple(eq11_errors(rows, crit)), criterion_percent=crit, notes=notes)

@@ -89,7 +89,24 @@ def test_report_files_agree_with_solve_and_with_the_summary(tmp_path, sim_folder
     assert "-4.47 %" in md and "-4.00 %" in md
 
 
-def test_option_rows_are_added_and_bad_option_text_is_one_line(tmp_path, sim_folder, capsys):
+def test_option_combinations_add_rows_solved_with_those_options(tmp_path, sim_folder):
+    out = tmp_path / "out"
+    assert run_cli("--sim-results", str(sim_folder), "--option", "twist_rule=zero",
+                   "--option", "twist_rule=common,exit_slope=zero", "--out", str(out)) == 0
+    data, csv_rows, md = read_report(out)
+    rows = {r["id"]: r for r in data["rows"]}
+    design = load_preset("sss1")
+    for row_id, text in (("project_numerical_1", {"twist_rule": "zero"}),
+                         ("project_numerical_2", {"twist_rule": "common", "exit_slope": "zero"})):
+        expected = analytic.solve(design, analytic.SolverOptions.from_strings(text))
+        assert rows[row_id]["mean_N"] == expected.lanyard_tension_N
+        assert rows[row_id]["options"] == expected.options.to_dict()
+        assert f"eq11_vs_{row_id}_percent" in csv_rows[0]
+        assert f"{expected.lanyard_tension_N:.3f}" in md
+    assert "--option twist_rule=common,exit_slope=zero" in data["provenance"]["command"]
+
+
+def test_bad_option_text_is_one_line(tmp_path, sim_folder, capsys):
     assert run_cli("--sim-results", str(sim_folder), "--option", "twist_rule", "--out", str(tmp_path)) == 2
     assert "--option" in one_line_error(capsys)
     assert run_cli("--sim-results", str(sim_folder), "--option", "no_such_option=1", "--out", str(tmp_path)) == 2

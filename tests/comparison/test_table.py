@@ -66,13 +66,29 @@ def test_an_option_combination_adds_a_numerical_row_solved_with_those_options(de
 
 
 def _non_default_option() -> tuple[str, str]:
-    """An option of analytic.SolverOptions and a text value other than its default (twist_rule)."""
-    default = analytic.SolverOptions()
-    for value in ("zero", "uniform", "free", "paper"):
+    """twist_rule=zero (dphi/ds = 0 reading, paper Eq. (5)): an allowed value other than the default."""
+    from analytic.options import CHOICES
+
+    assert "zero" in CHOICES["twist_rule"] and analytic.SolverOptions().twist_rule != "zero"
+    return "twist_rule", "zero"
+
+
+def test_an_option_combination_without_an_admissible_root_is_noted_not_a_row(design):
+    """Some readings of the paper have no standard-shape root (analytic.NoRootError): noted, no row."""
+    from analytic.options import CHOICES
+
+    unsolvable = None
+    for value in CHOICES["slope_rule"] + CHOICES["torque_rule"]:
+        name = "slope_rule" if value in CHOICES["slope_rule"] else "torque_rule"
         try:
-            options = analytic.SolverOptions.from_strings({"twist_rule": value})
-        except analytic.DesignError:
-            continue
-        if options != default:
-            return "twist_rule", value
-    pytest.fail("no non-default twist_rule value accepted by SolverOptions.from_strings")
+            analytic.solve(design, analytic.SolverOptions.from_strings({name: value}))
+        except analytic.NoRootError:
+            unsolvable = {name: value}
+            break
+    if unsolvable is None:
+        pytest.skip("every single-option change solves for SSS-1")
+    runs = solve_numerical(design, [unsolvable])
+    assert runs[1].solution is None and "no admissible" in runs[1].failure
+    table = build_table2(load_paper_table2(), runs, design)
+    assert [r.id for r in table.references] == ["paper_numerical", "project_numerical"]
+    assert len(table.notes) == 1 and "not solved" in table.notes[0]
