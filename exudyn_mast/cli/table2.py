@@ -21,7 +21,9 @@ def parse_option_set(text: str) -> dict[str, str]:
 
 def register(subparsers: argparse._SubParsersAction, name: str) -> None:
     parser = subparsers.add_parser(name, help="Table 2 of the paper with this project's numbers, Eq. (11), figures",
-                                   description=__doc__.splitlines()[0])
+                                   description="The paper's Table 2 regenerated beside this project's numbers: "
+                                               "table2.md/.csv/.json, force.png (like Figure 20), profile.png "
+                                               "(like Figures 17(a), 18).")
     source = parser.add_mutually_exclusive_group()
     source.add_argument("--sim-results", metavar="DIR",
                         help="simulation results folder (default: the committed run experiments/results/sss1)")
