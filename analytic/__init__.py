@@ -14,13 +14,8 @@ from analytic.design import MastDesign, load_toml, save_toml
 from analytic.errors import DesignError, MastError, NoRootError, SolverError
 from analytic.presets import load_preset
 
+from analytic.options import SolverOptions
+from analytic.solver import TransitionZoneSolution, solve
+
 __all__ = ["MastDesign", "load_preset", "load_toml", "save_toml", "DesignError", "MastError",
-           "SolverError", "NoRootError"]
-
-try:  # the solver lands in its own modules; keep the package importable while it is built
-    from analytic.solver import solve  # noqa: F401
-    from analytic.options import SolverOptions  # noqa: F401
-
-    __all__ += ["solve", "SolverOptions"]
-except ImportError:  # pragma: no cover
-    pass
+           "SolverError", "NoRootError", "solve", "SolverOptions", "TransitionZoneSolution"]

@@ -1,0 +1,71 @@
+"""Figures like the paper's Figure 17: (a) helical angle over the transition zone, (b) longeron centreline."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from analytic.solver import TransitionZoneSolution  # noqa: E402
+
+
+def helical_angle_figure(solution: TransitionZoneSolution, path: str | Path) -> Path:
+    """Figure 17 (a): theta(s) over segments 4..1, the hinges marked, Eq. (6)'s linear assumption dotted."""
+    d = solution.design
+    t = d.batten_pitch_m
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    ax.plot(solution.arc_length_m * 1e3, np.degrees(solution.helical_angle_rad), "b-", label="Eq. (2), rods 4 to 1")
+    s_lin = np.array([0.0, 3 * t, 4 * t])
+    ax.plot(s_lin * 1e3, [d.theta_coil_deg, d.theta_deploy_deg, d.theta_deploy_deg], "r:",
+            label="Eq. (6) linear assumption")
+    ax.plot(np.arange(5) * t * 1e3, solution.theta_at_hinges_deg, "ko", ms=4, label="hinges (battens 5..1)")
+    for k in range(4):
+        ax.text((k + 0.5) * t * 1e3, d.theta_coil_deg * 1.02, f"segment {4 - k}", ha="center", fontsize=8)
+    ax.set_xlabel("arc length s from the coiled end (mm)")
+    ax.set_ylabel("helical angle theta (deg)")
+    ax.set_title(f"{d.name}: F_L = {solution.lanyard_tension_N:.3f} N (energy bound {solution.energy_bound_N:.2f} N)",
+                 fontsize=9)
+    ax.set_ylim(min(-2.0, d.theta_deploy_deg - 2), d.theta_coil_deg * 1.08)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower left")
+    return _save(fig, path)
+
+
+def centreline_figure(solution: TransitionZoneSolution, path: str | Path) -> Path:
+    """Figure 17 (b): the 3-D longeron centreline of the transition zone (and its two symmetric partners)."""
+    fig = plt.figure(figsize=(5.2, 5.6))
+    ax = fig.add_subplot(projection="3d")
+    xyz = solution.centreline_m * 1e3
+    for k in range(3):
+        c, s = math.cos(2 * math.pi * k / 3), math.sin(2 * math.pi * k / 3)
+        x, y = c * xyz[:, 0] - s * xyz[:, 1], s * xyz[:, 0] + c * xyz[:, 1]
+        ax.plot(x, y, xyz[:, 2], "b-" if k == 0 else "c-", lw=1.5 if k == 0 else 0.8)
+    n = (len(xyz) - 1) // 4
+    ax.plot(xyz[::n, 0], xyz[::n, 1], xyz[::n, 2], "ko", ms=3)
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_zlabel("z from the coil (mm)")
+    ax.invert_zaxis()  # the coil on top, the deployed zone below, as in the paper
+    ax.set_title(f"{solution.design.name}: longeron centreline, transition zone", fontsize=9)
+    return _save(fig, path)
+
+
+def write_figures(solution: TransitionZoneSolution, out_dir: str | Path) -> list[Path]:
+    """Both figures as PNG files in out_dir (created)."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    return [helical_angle_figure(solution, out / "figure17a_helical_angle.png"),
+            centreline_figure(solution, out / "figure17b_centreline.png")]
+
+
+def _save(fig: plt.Figure, path: str | Path) -> Path:
+    path = Path(path)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

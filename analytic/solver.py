@@ -1,0 +1,193 @@
+"""The iteration of Figure 10: adjust the lanyard tension F_L until theta_1(t) = theta_deploy.
+
+Residual r(F_L) = theta_1(t; F_L) - theta_deploy. The root is bracketed by a geometric scan upwards from a
+small tension (the first sign change is the standard shape; later ones make theta swing below
+theta_deploy and back) and refined by Brent's method. A root is admissible when every rod stays within
+[theta_deploy - ADMISSIBILITY_TOL_RAD, theta_coil + ADMISSIBILITY_TOL_RAD] (the "standard shape" of
+Section 2.1). No admissible root: :class:`analytic.errors.NoRootError` naming the options, the bracket
+scanned and the closest approach.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from scipy.optimize import brentq
+
+from analytic.centreline import centreline
+from analytic.design import MastDesign, to_dict
+from analytic.errors import NoRootError, SolverError
+from analytic.options import SolverOptions
+from analytic.rod import STEPS_PER_ROD, integrate_rod_path
+from analytic.transition_zone import (C_DTH0, C_FD, C_L0, C_LEN, C_M, C_MAX, C_MIN, C_P, C_TH0, C_TH1, COLUMNS,
+                                      NCOL, OK, STATUS_TEXT, evaluate, option_codes, parameters)
+
+#: admissible helical angles: [theta_deploy - tol, theta_coil + tol]
+ADMISSIBILITY_TOL_RAD = 1e-6
+#: scan F_L = energy_bound * SCAN_START * SCAN_FACTOR**k up to energy_bound * SCAN_STOP
+SCAN_START, SCAN_FACTOR, SCAN_STOP = 0.05, 1.25, 5.0
+#: Brent tolerances on F_L (N)
+XTOL_N, RTOL = 1e-12, 1e-13
+
+
+class _Failed(Exception):
+    def __init__(self, status: int):
+        self.status = status
+
+
+@dataclass(frozen=True)
+class TransitionZoneSolution:
+    """The standard shape of the transition zone and its lanyard tension (see CONTRIBUTING.md)."""
+
+    lanyard_tension_N: float
+    energy_bound_N: float
+    iterations: int
+    residual_rad: float
+    theta_at_hinges_deg: tuple[float, ...]
+    arc_length_m: np.ndarray
+    helical_angle_rad: np.ndarray
+    centreline_m: np.ndarray
+    options: SolverOptions
+    design: MastDesign
+    rods: dict[str, list[float]] = field(default_factory=dict)
+    bracket_N: tuple[float, float] = (math.nan, math.nan)
+    evaluations: int = 0
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready summary (arrays as lists)."""
+        return {
+            "lanyard_tension_N": self.lanyard_tension_N,
+            "energy_bound_N": self.energy_bound_N,
+            "iterations": self.iterations,
+            "evaluations": self.evaluations,
+            "residual_rad": self.residual_rad,
+            "bracket_N": list(self.bracket_N),
+            "theta_at_hinges_deg": list(self.theta_at_hinges_deg),
+            "rods": self.rods,
+            "arc_length_m": self.arc_length_m.tolist(),
+            "helical_angle_rad": self.helical_angle_rad.tolist(),
+            "centreline_m": self.centreline_m.tolist(),
+            "options": self.options.to_dict(),
+            "design": to_dict(self.design),
+        }
+
+
+class _Problem:
+    """r(F_L) with the compiled transition zone; remembers every evaluation."""
+
+    def __init__(self, design: MastDesign, options: SolverOptions, steps_per_rod: int):
+        self.design, self.options = design, options
+        self.params = parameters(design, options)
+        self.codes = option_codes(options, steps_per_rod)
+        self.table = np.empty((4, NCOL))
+        self.history: list[tuple[float, int, float, bool]] = []  # F_L, status, residual, admissible
+
+    def residual(self, F_L: float) -> float:
+        status = evaluate(F_L, self.params, self.codes, self.table)
+        r = self.table[0, C_TH1] - self.design.theta_deploy_rad if status == OK else math.nan
+        self.history.append((F_L, status, r, status == OK and self.admissible()))
+        if status != OK:
+            raise _Failed(status)
+        return r
+
+    def admissible(self) -> bool:
+        lo = self.design.theta_deploy_rad - ADMISSIBILITY_TOL_RAD
+        hi = self.design.theta_coil_rad + ADMISSIBILITY_TOL_RAD
+        return bool(np.all(self.table[:, C_MIN] >= lo) and np.all(self.table[:, C_MAX] <= hi))
+
+    def try_residual(self, F_L: float) -> float:
+        try:
+            return self.residual(F_L)
+        except _Failed:
+            return math.nan
+
+
+def scan_grid(design: MastDesign) -> np.ndarray:
+    """The F_L values of the bracketing scan (N), scaled by the design's energy bound."""
+    n = int(math.floor(math.log(SCAN_STOP / SCAN_START) / math.log(SCAN_FACTOR))) + 1
+    return design.energy_bound_N * SCAN_START * SCAN_FACTOR ** np.arange(n)
+
+
+def solve(design: MastDesign, options: SolverOptions | None = None, steps_per_rod: int = STEPS_PER_ROD,
+          **option_overrides: Any) -> TransitionZoneSolution:
+    """Lanyard tension F_L of the standard shape (Figure 10); options as in :class:`SolverOptions`."""
+    options = (options or SolverOptions()).replace(**option_overrides) if option_overrides else (options or SolverOptions())
+    problem = _Problem(design, options, steps_per_rod)
+    grid = scan_grid(design)
+    f_prev, r_prev = grid[0], problem.try_residual(grid[0])
+    for F in grid[1:]:
+        r = problem.try_residual(F)
+        if math.isfinite(r_prev) and math.isfinite(r) and r_prev * r <= 0.0:
+            root = _refine(problem, f_prev, F, r_prev, r)
+            if root is not None:
+                return _solution(problem, root, (f_prev, F))
+        f_prev, r_prev = F, r
+    raise _no_root(problem, grid)
+
+
+def _refine(problem: _Problem, a: float, b: float, ra: float, rb: float) -> tuple[float, int] | None:
+    """Brent on [a, b]; the root if the shape there is admissible, else None."""
+    if ra == 0.0 or rb == 0.0:
+        root, iterations = (a if ra == 0.0 else b), 0
+    else:
+        try:
+            root, info = brentq(problem.residual, a, b, xtol=XTOL_N, rtol=RTOL, full_output=True)
+        except _Failed:
+            return None
+        iterations = info.iterations
+    problem.residual(root)
+    return (root, iterations) if problem.admissible() else None
+
+
+def _no_root(problem: _Problem, grid: np.ndarray) -> NoRootError:
+    ok = [(abs(r), F, adm) for F, st, r, adm in problem.history if st == OK]
+    statuses = sorted({STATUS_TEXT[st] for _, st, _, _ in problem.history if st != OK})
+    if ok:
+        gap, F, adm = min(ok)
+        closest = (f"closest approach |theta_1(t) - theta_deploy| = {math.degrees(gap):.4g} deg at F_L = {F:.4g} N"
+                   f" ({'admissible' if adm else 'shape leaves [theta_deploy, theta_coil]'})")
+    else:
+        closest = "no evaluation succeeded"
+    failures = f"; failures: {', '.join(statuses)}" if statuses else ""
+    err = NoRootError(f"no admissible lanyard tension for {problem.options.label()}: scanned F_L in "
+                      f"[{grid[0]:.4g}, {grid[-1]:.4g}] N ({len(grid)} points, factor {SCAN_FACTOR}); "
+                      f"{closest}{failures}")
+    err.history = problem.history  # type: ignore[attr-defined]  # what was computed is kept
+    return err
+
+
+def _solution(problem: _Problem, root: tuple[float, int], bracket: tuple[float, float]) -> TransitionZoneSolution:
+    F_L, iterations = root
+    d, table = problem.design, problem.table.copy()
+    residual = float(table[0, C_TH1] - d.theta_deploy_rad)
+    s, theta, psi, z = profile(table, d, int(problem.codes[-1]))
+    hinges = [table[i, C_TH0] for i in (3, 2, 1, 0)] + [table[0, C_TH1]]
+    rods = {name: table[::-1, j].tolist() for j, name in enumerate(COLUMNS)}  # rod 4 first
+    if not np.all(np.isfinite(theta)):
+        raise SolverError(f"profile at F_L = {F_L:.6g} N is not finite")
+    return TransitionZoneSolution(
+        lanyard_tension_N=float(F_L), energy_bound_N=d.energy_bound_N, iterations=int(iterations),
+        residual_rad=residual, theta_at_hinges_deg=tuple(math.degrees(h) for h in hinges),
+        arc_length_m=s, helical_angle_rad=theta, centreline_m=centreline(psi, z, d.coil_radius_m),
+        options=problem.options, design=d, rods=rods, bracket_N=(float(bracket[0]), float(bracket[1])),
+        evaluations=len(problem.history))
+
+
+def profile(table: np.ndarray, design: MastDesign, steps_per_rod: int = STEPS_PER_ROD
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """s, theta, psi, z over the zone (s = 0 at the coiled end), re-integrated from the per-rod constants."""
+    t, R = design.batten_pitch_m, design.coil_radius_m
+    parts_s, parts_th, parts_psi, parts_z = [], [], [], []
+    psi0 = z0 = 0.0
+    for k, row in enumerate(table[::-1]):  # rod 4, 3, 2, 1
+        path = integrate_rod_path(row[C_TH0], row[C_DTH0], row[C_P], row[C_L0], row[C_M], R, t, steps_per_rod)
+        first = 0 if k == 0 else 1  # the hinge point is shared with the rod above
+        parts_s.append(k * t + np.linspace(0.0, t, steps_per_rod + 1)[first:])
+        parts_th.append(path[first:, 0])
+        parts_psi.append(psi0 + path[first:, 2])
+        parts_z.append(z0 + path[first:, 3])
+        psi0, z0 = psi0 + path[-1, 2], z0 + path[-1, 3]
+    return tuple(np.concatenate(p) for p in (parts_s, parts_th, parts_psi, parts_z))  # type: ignore[return-value]

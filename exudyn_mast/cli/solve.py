@@ -1,0 +1,58 @@
+"""``exudyn-mast solve``: the lanyard tension F_L of the paper's Section 2 method (Figure 10).
+
+    exudyn-mast solve [--preset sss1] [--design FILE.toml] [--set FIELD=VALUE]... [--option NAME=VALUE]...
+                      [--json] [--figures DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from exudyn_mast.cli.common import add_design_arguments, design_from_args, split_assignment
+
+
+def register(subparsers: argparse._SubParsersAction, name: str) -> None:
+    from analytic.options import CHOICES, STIFFNESS
+
+    choices = "; ".join(f"{k}: {' | '.join(v)}" for k, v in CHOICES.items())
+    parser = subparsers.add_parser(name, help="lanyard tension F_L by the Section 2 method",
+                                   description=__doc__.splitlines()[0])
+    add_design_arguments(parser)
+    parser.add_argument("--option", dest="options", action="append", default=[], metavar="NAME=VALUE",
+                        help=f"solver option (repeatable); {choices}; {STIFFNESS}: number or 'design'")
+    parser.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    parser.add_argument("--figures", metavar="DIR", help="write Figure 17 (a), (b) PNGs into DIR")
+    parser.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from analytic.options import SolverOptions
+    from analytic.solver import solve
+
+    design = design_from_args(args)
+    options = SolverOptions.from_strings(dict(split_assignment(o, "--option") for o in args.options))
+    solution = solve(design, options)
+    figures = []
+    if args.figures:
+        from analytic.figures import write_figures
+
+        figures = [str(p) for p in write_figures(solution, args.figures)]
+    if args.json:
+        out = solution.to_dict()
+        out["figures"] = figures
+        json.dump(out, sys.stdout)
+        sys.stdout.write("\n")
+        return 0
+    print(f"design            {design.name}")
+    print(f"lanyard tension   F_L = {solution.lanyard_tension_N:.4f} N   "
+          f"(energy bound {solution.energy_bound_N:.4f} N, ratio {solution.lanyard_tension_N / solution.energy_bound_N:.3f})")
+    print(f"options           {options.label()}")
+    print(f"iterations        {solution.iterations} Brent iterations, {solution.evaluations} zone evaluations, "
+          f"residual theta_1(t) - theta_deploy = {solution.residual_rad:.2e} rad")
+    print("theta at hinges   " + ", ".join(f"{v:.3f}" for v in solution.theta_at_hinges_deg)
+          + " deg (coiled end to deployed end)")
+    for path in figures:
+        print(f"figure            {path}")
+    return 0
