@@ -43,7 +43,7 @@ def _linspace(parameter: Parameter, spec: str) -> tuple[Any, ...]:
     if not parameter.numeric:
         raise DesignError(f"--vary {parameter.name}={spec} is invalid: {parameter.name} takes text values, "
                           "allowed V1,V2,...")
-    start, stop = (parameter.parse(p) for p in parts[:2])
+    start, stop = (parameter.parse_number(p) for p in parts[:2])
     try:
         count = int(parts[2])
     except ValueError:
@@ -53,7 +53,8 @@ def _linspace(parameter: Parameter, spec: str) -> tuple[Any, ...]:
     if count == 1 and start != stop:
         raise DesignError(f"--vary {parameter.name}={spec} is invalid: N = 1 needs START = STOP")
     # 12 significant digits: 0.06:0.09:4 gives 0.07, not linspace's 0.06999999999999999
-    return tuple(parameter.coerce(float(f"{v:.12g}")) for v in np.linspace(start, stop, count))
+    values = (parameter.coerce(float(f"{v:.12g}")) for v in np.linspace(start, stop, count))
+    return tuple(repr(v) if parameter.kind == "option" else v for v in values)  # options travel as text
 
 
 def parse_axis(text: str, mode: str) -> Axis:

@@ -44,6 +44,10 @@ class Parameter:
         text = text.strip()
         if self.kind == "design":
             return parse_field_value(self.name, text)
+        if self.kind == "option":  # kept as text: analytic.SolverOptions.from_strings reads it
+            if not text:
+                raise DesignError(f"option {self.name} has an empty value")
+            return text
         if self.optional and text.lower() == "none":
             return None
         if self.type == "bool":
@@ -59,6 +63,15 @@ class Parameter:
         except ValueError:
             raise DesignError(f"{self.name} = {text!r} is invalid: allowed a number") from None
         return self.coerce(value)
+
+    def parse_number(self, text: str) -> Any:
+        """A numeric value of this parameter (the ends of ``START:STOP:N``)."""
+        if self.kind == "design":
+            return parse_field_value(self.name, text.strip())
+        try:
+            return self.coerce(float(text))
+        except ValueError:
+            raise DesignError(f"{self.name} = {text!r} is invalid: allowed a number") from None
 
     def coerce(self, value: float) -> Any:
         """A number of this parameter's type (integers must be whole)."""
