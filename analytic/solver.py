@@ -29,6 +29,8 @@ from analytic.transition_zone import (C_DTH0, C_FD, C_L0, C_LEN, C_M, C_MAX, C_M
 ADMISSIBILITY_TOL_RAD = 1e-6
 #: scan F_L = energy_bound * SCAN_START * SCAN_FACTOR**k up to energy_bound * SCAN_STOP
 SCAN_START, SCAN_FACTOR, SCAN_STOP = 0.05, 1.25, 5.0
+#: a bracket whose Brent limit leaves |theta_1(t) - theta_deploy| above this is a jump, not a root
+RESIDUAL_TOL_RAD = 1e-9
 #: Brent tolerances on F_L (N)
 XTOL_N, RTOL = 1e-12, 1e-13
 
@@ -138,7 +140,9 @@ def _refine(problem: _Problem, a: float, b: float, ra: float, rb: float) -> tupl
         except _Failed:
             return None
         iterations = info.iterations
-    problem.residual(root)
+    r = problem.residual(root)
+    if abs(r) > RESIDUAL_TOL_RAD:  # Brent closed in on a jump of r (e.g. a diagonal going taut), not a root
+        return None
     return (root, iterations) if problem.admissible() else None
 
 
