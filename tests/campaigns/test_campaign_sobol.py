@@ -54,12 +54,26 @@ def _solver_available() -> bool:
 
 
 @pytest.mark.skipif(not _solver_available(), reason="analytic.solve not built yet")
-def test_lanyard_tension_ignores_the_top_plate_mass(tmp_path):
-    """The quasi-static method of Section 2 has no mass in it: its total index must be exactly 0."""
-    ranges = {"coil_radius_m": (0.0735, 0.0765), "batten_pitch_m": (0.0931, 0.0969),
-              "top_plate_mass_kg": (0.01, 0.1)}
-    result = campaigns.sobol(ranges, samples=64, out=tmp_path, workers=2, progress=False)
+def test_lanyard_tension_indices_match_the_linearised_variance_and_ignore_the_plate_mass(tmp_path):
+    """Over narrow ranges F_L is nearly linear, so S1_i = ST_i -> (dF/dx_i)^2 Var(x_i) / sum_j (...), with
+    the derivatives from central differences of analytic.solve; the top-plate mass, absent from the
+    quasi-static method of Section 2, must have ST exactly 0."""
+    from analytic import load_preset, solve
+
+    design = load_preset("sss1")
+    widths = {"coil_radius_m": 0.02, "batten_pitch_m": 0.02, "longeron_youngs_modulus_Pa": 0.05}
+    ranges = {n: (getattr(design, n) * (1 - w), getattr(design, n) * (1 + w)) for n, w in widths.items()}
+    linear = {}
+    for name, (lo, hi) in ranges.items():
+        h = 1e-4 * getattr(design, name)
+        slope = (solve(design.replace(**{name: getattr(design, name) + h})).lanyard_tension_N
+                 - solve(design.replace(**{name: getattr(design, name) - h})).lanyard_tension_N) / (2 * h)
+        linear[name] = slope**2 * (hi - lo) ** 2 / 12  # variance of a uniform input times the slope squared
+    total = sum(linear.values())
+    ranges["top_plate_mass_kg"] = (0.01, 0.1)
+    result = campaigns.sobol(ranges, samples=256, out=tmp_path, workers=2, progress=False)
+    for name, part in linear.items():
+        assert result.indices[name]["S1"] == pytest.approx(part / total, abs=0.03), name
+        assert result.indices[name]["ST"] == pytest.approx(part / total, abs=0.03), name
     assert result.indices["top_plate_mass_kg"]["ST"] == 0.0
     assert abs(result.indices["top_plate_mass_kg"]["S1"]) < 1e-12
-    total = sum(v["ST"] for v in result.indices.values())
-    assert total > 0.9  # the two geometric fields carry the variance
