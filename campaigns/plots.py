@@ -36,10 +36,6 @@ def _save(fig: Figure, path: Path) -> Path:
     return path
 
 
-def _label(name: str) -> str:
-    return name.replace("_", " ")
-
-
 def figure_sweep(rows: list[dict[str, Any]], axes: Sequence[Axis], axis: Axis) -> Figure:
     """F_L against ``axis``; the other axes' combinations as separate lines (failed runs are left out)."""
     fig = _new_figure()
@@ -62,7 +58,7 @@ def figure_sweep(rows: list[dict[str, Any]], axes: Sequence[Axis], axis: Axis) -
     if categorical:
         ax.set_xticks(range(len(axis.values)), [str(v) for v in axis.values])
     failed = len(rows) - len(ok)
-    ax.set_xlabel(_label(axis.name))
+    ax.set_xlabel(axis.name)
     ax.set_ylabel("lanyard tension F_L (N)")
     ax.set_title(f"F_L against {axis.name}" + (f" ({failed} failed runs not shown)" if failed else ""), fontsize=10)
     ax.grid(True, alpha=0.3)
@@ -85,7 +81,7 @@ def figure_histogram(values: np.ndarray, stats: dict[str, float], bins: int | st
     ax = fig.add_subplot()
     ax.hist(values, bins=bins, color="C0", alpha=0.75, label=f"{len(values)} runs")
     ax.axvline(stats["mean_N"], color="k", label=f"mean {stats['mean_N']:.4g} N")
-    ax.axvspan(stats["p05_N"], stats["p95_N"], color="C1", alpha=0.2,
+    ax.axvspan(stats["p05_N"], stats["p95_N"], color="C1", alpha=0.2, zorder=0,
                label=f"5-95 %: {stats['p05_N']:.4g} to {stats['p95_N']:.4g} N")
     ax.set_xlabel("lanyard tension F_L (N)")
     ax.set_ylabel("runs")

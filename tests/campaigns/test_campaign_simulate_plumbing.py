@@ -39,8 +39,8 @@ def fake_simulate(design, config):
 
 @pytest.fixture
 def fake_simulation(monkeypatch):
-    monkeypatch.setattr(exudyn_mast, "simulate", fake_simulate, raising=False)
-    monkeypatch.setattr(exudyn_mast, "SimulationConfig", FakeConfig, raising=False)
+    monkeypatch.setitem(vars(exudyn_mast), "simulate", fake_simulate)
+    monkeypatch.setitem(vars(exudyn_mast), "SimulationConfig", FakeConfig)
 
 
 def test_simulation_points_store_the_phase_b_mean_and_the_run_files(fake_simulation, tmp_path):
