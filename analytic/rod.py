@@ -18,8 +18,8 @@ from scipy.integrate import solve_ivp
 from analytic.kirchhoff import theta_second_derivative_sc
 
 #: RK4 steps per rod (batten pitch t); tests/analytic/test_rod.py shows the 4th-order convergence and that
-#: SSS-1's F_L changes by < 1e-6 N when this is doubled.
-STEPS_PER_ROD = 64
+#: SSS-1's F_L changes by about 1e-7 N when this is quadrupled (48 -> 192).
+STEPS_PER_ROD = 48
 
 #: indices of the result vector of integrate_rod
 THETA, DTHETA, ALPHA, HEIGHT, TWIST_INTEGRAL, THETA_MIN, THETA_MAX = range(7)
@@ -54,28 +54,38 @@ def _derivs(y, p, l0, m, R, out):
 
 
 @njit(cache=True)
+def _slopes(theta, dtheta, p, l0, m, R):
+    """Right-hand side of the state y: (dtheta, Eq. (2), Eq. (1), cos theta, Eq. (5) integrand)."""
+    st = math.sin(theta)
+    ct = math.cos(theta)
+    return dtheta, theta_second_derivative_sc(st, ct, p, l0, m, R), st / R, ct, st * ct / R
+
+
+@njit(cache=True)
 def integrate_rod(theta0: float, dtheta0: float, p: float, l0: float, m: float, R: float, length: float,
                   n_steps: int, out: np.ndarray) -> None:
-    """RK4 over [0, length]; writes theta, dtheta, alpha, l_v, w at s = length and min/max theta into out."""
-    y = np.zeros(5)
-    k1 = np.empty(5)
-    k2 = np.empty(5)
-    k3 = np.empty(5)
-    k4 = np.empty(5)
-    tmp = np.empty(5)
-    y[0] = theta0
-    y[1] = dtheta0
+    """RK4 over [0, length]; writes theta, dtheta, alpha, l_v, w at s = length and min/max theta into out.
+
+    Scalar state (no arrays) so the loop stays in registers; the same scheme as integrate_rod_path."""
+    th, dth, psi, z, w = theta0, dtheta0, 0.0, 0.0, 0.0
     lo = theta0
     hi = theta0
     h = length / n_steps
     for _ in range(n_steps):
-        _rk4_step(y, h, p, l0, m, R, k1, k2, k3, k4, tmp)
-        if y[0] < lo:
-            lo = y[0]
-        if y[0] > hi:
-            hi = y[0]
-    for j in range(5):
-        out[j] = y[j]
+        a0, a1, a2, a3, a4 = _slopes(th, dth, p, l0, m, R)
+        b0, b1, b2, b3, b4 = _slopes(th + 0.5 * h * a0, dth + 0.5 * h * a1, p, l0, m, R)
+        c0, c1, c2, c3, c4 = _slopes(th + 0.5 * h * b0, dth + 0.5 * h * b1, p, l0, m, R)
+        d0, d1, d2, d3, d4 = _slopes(th + h * c0, dth + h * c1, p, l0, m, R)
+        th += h / 6.0 * (a0 + 2.0 * b0 + 2.0 * c0 + d0)
+        dth += h / 6.0 * (a1 + 2.0 * b1 + 2.0 * c1 + d1)
+        psi += h / 6.0 * (a2 + 2.0 * b2 + 2.0 * c2 + d2)
+        z += h / 6.0 * (a3 + 2.0 * b3 + 2.0 * c3 + d3)
+        w += h / 6.0 * (a4 + 2.0 * b4 + 2.0 * c4 + d4)
+        if th < lo:
+            lo = th
+        if th > hi:
+            hi = th
+    out[THETA], out[DTHETA], out[ALPHA], out[HEIGHT], out[TWIST_INTEGRAL] = th, dth, psi, z, w
     out[THETA_MIN] = lo
     out[THETA_MAX] = hi
 

@@ -32,7 +32,7 @@ SCAN_START, SCAN_FACTOR, SCAN_STOP = 0.05, 1.25, 5.0
 #: a bracket whose Brent limit leaves |theta_1(t) - theta_deploy| above this is a jump, not a root
 RESIDUAL_TOL_RAD = 1e-9
 #: Brent tolerances on F_L (N)
-XTOL_N, RTOL = 1e-12, 1e-13
+XTOL_N, RTOL = 1e-10, 1e-12
 
 
 class _Failed(Exception):
@@ -85,10 +85,11 @@ class _Problem:
         self.params = parameters(design, options)
         self.codes = option_codes(options, steps_per_rod)
         self.table = np.empty((4, NCOL))
+        self.warm = np.full(4, np.nan)  # twist constants of the last evaluation: secant starting guesses
         self.history: list[tuple[float, int, float, bool]] = []  # F_L, status, residual, admissible
 
     def residual(self, F_L: float) -> float:
-        status = evaluate(F_L, self.params, self.codes, self.table)
+        status = evaluate(F_L, self.params, self.codes, self.table, self.warm)
         r = self.table[0, C_TH1] - self.design.theta_deploy_rad if status == OK else math.nan
         self.history.append((F_L, status, r, status == OK and self.admissible()))
         if status != OK:
@@ -147,18 +148,24 @@ def _refine(problem: _Problem, a: float, b: float, ra: float, rb: float) -> tupl
 
 
 def _no_root(problem: _Problem, grid: np.ndarray) -> NoRootError:
-    ok = [(abs(r), F, adm) for F, st, r, adm in problem.history if st == OK]
+    ok = [(abs(r), r, F, adm) for F, st, r, adm in problem.history if st == OK]
     statuses = sorted({STATUS_TEXT[st] for _, st, _, _ in problem.history if st != OK})
+    parts = []
     if ok:
-        gap, F, adm = min(ok)
-        closest = (f"closest approach |theta_1(t) - theta_deploy| = {math.degrees(gap):.4g} deg at F_L = {F:.4g} N"
-                   f" ({'admissible' if adm else 'shape leaves [theta_deploy, theta_coil]'})")
+        _, r, F, adm = min(ok)
+        parts.append(f"closest approach theta_1(t) - theta_deploy = {math.degrees(r):.4g} deg at F_L = {F:.4g} N"
+                     f" ({'admissible' if adm else 'shape leaves [theta_deploy, theta_coil]'})")
+        admissible = [item for item in ok if item[3]]
+        if admissible and not adm:
+            _, r, F, _ = min(admissible)
+            parts.append(f"closest admissible {math.degrees(r):.4g} deg at F_L = {F:.4g} N")
     else:
-        closest = "no evaluation succeeded"
-    failures = f"; failures: {', '.join(statuses)}" if statuses else ""
+        parts.append("no evaluation succeeded")
+    if statuses:
+        parts.append(f"failures: {', '.join(statuses)}")
     err = NoRootError(f"no admissible lanyard tension for {problem.options.label()}: scanned F_L in "
                       f"[{grid[0]:.4g}, {grid[-1]:.4g}] N ({len(grid)} points, factor {SCAN_FACTOR}); "
-                      f"{closest}{failures}")
+                      + "; ".join(parts))
     err.history = problem.history  # type: ignore[attr-defined]  # what was computed is kept
     return err
 

@@ -98,13 +98,14 @@ def _integrate_given(i, F_L, m, fd, params, codes, prev, row, res):
 
 
 @njit(cache=True)
-def _integrate_twist(i, F_L, m_common, fd, params, codes, prev, row, res):
-    """Rod i with diagonal tension fd; under per_rod the twist m = G(m) of Eq. (5) is found by secant."""
+def _integrate_twist(i, F_L, m_common, fd, params, codes, prev, row, res, warm):
+    """Rod i with diagonal tension fd; under per_rod the twist m = G(m) of Eq. (5) is found by secant,
+    started from warm[i - 1] (the last converged m of this rod) when it is finite."""
     R, t, A, C = params[P_R], params[P_T], params[P_A], params[P_C]
     if codes[K_TWIST] != tw.PER_ROD:
         return _integrate_given(i, F_L, m_common, fd, params, codes, prev, row, res)
     th0 = prev[0]
-    m0 = C / A * math.sin(th0) * math.cos(th0) / R
+    m0 = warm[i - 1] if math.isfinite(warm[i - 1]) else C / A * math.sin(th0) * math.cos(th0) / R
     st = _integrate_given(i, F_L, m0, fd, params, codes, prev, row, res)
     if st != OK:
         return st
@@ -117,6 +118,7 @@ def _integrate_twist(i, F_L, m_common, fd, params, codes, prev, row, res):
         g1 = tw.twist_from_integral(row[C_W], t, A, C) - m1
         row[C_ITER] = it + 2
         if abs(g1) * R < tw.TWIST_TOL:
+            warm[i - 1] = m1
             return OK
         if g1 == g0:
             return TWIST_NOT_CONVERGED
@@ -125,9 +127,9 @@ def _integrate_twist(i, F_L, m_common, fd, params, codes, prev, row, res):
 
 
 @njit(cache=True)
-def _diagonal_residual(i, F_L, m_common, fd, params, codes, prev, row, res, out):
+def _diagonal_residual(i, F_L, m_common, fd, params, codes, prev, row, res, warm, out):
     """Residual of the diagonal's cable law at tension fd (elastic: fd - law(l); inextensible: l - l_d)."""
-    st = _integrate_twist(i, F_L, m_common, fd, params, codes, prev, row, res)
+    st = _integrate_twist(i, F_L, m_common, fd, params, codes, prev, row, res, warm)
     out[0] = math.nan
     if st != OK:
         return st
@@ -139,12 +141,12 @@ def _diagonal_residual(i, F_L, m_common, fd, params, codes, prev, row, res, out)
 
 
 @njit(cache=True)
-def _integrate_segment(i, F_L, m_common, params, codes, prev, row, res):
+def _integrate_segment(i, F_L, m_common, params, codes, prev, row, res, warm):
     """Rod i with its diagonal in equilibrium: tension 0 if slack, else the root of the cable law."""
     val = np.empty(1)
     if codes[K_DIAG] == dg.NONE or i > 2:
-        return _integrate_twist(i, F_L, m_common, 0.0, params, codes, prev, row, res)
-    st = _diagonal_residual(i, F_L, m_common, 0.0, params, codes, prev, row, res, val)
+        return _integrate_twist(i, F_L, m_common, 0.0, params, codes, prev, row, res, warm)
+    st = _diagonal_residual(i, F_L, m_common, 0.0, params, codes, prev, row, res, warm, val)
     if st != OK:
         return st
     r0 = val[0]
@@ -158,7 +160,7 @@ def _integrate_segment(i, F_L, m_common, params, codes, prev, row, res):
     found = False
     cap = DIAGONAL_CAP * (F_L + params[P_A] / params[P_R] ** 2)
     while b <= cap:
-        st = _diagonal_residual(i, F_L, m_common, b, params, codes, prev, row, res, val)
+        st = _diagonal_residual(i, F_L, m_common, b, params, codes, prev, row, res, warm, val)
         if st != OK:
             return st
         fb_ = val[0]
@@ -173,7 +175,7 @@ def _integrate_segment(i, F_L, m_common, params, codes, prev, row, res):
     side = 0
     for _ in range(200):
         c = b - fb_ * (b - a) / (fb_ - fa)
-        st = _diagonal_residual(i, F_L, m_common, c, params, codes, prev, row, res, val)
+        st = _diagonal_residual(i, F_L, m_common, c, params, codes, prev, row, res, warm, val)
         if st != OK:
             return st
         fc = val[0]
@@ -191,13 +193,13 @@ def _integrate_segment(i, F_L, m_common, params, codes, prev, row, res):
 
 
 @njit(cache=True)
-def _sweep(F_L, m_common, params, codes, table, res):
+def _sweep(F_L, m_common, params, codes, table, res, warm):
     """Rods 4, 3, 2, 1 in turn with the state carried across each hinge."""
     prev = np.zeros(5)  # theta at the hinge, dtheta/ds of the rod above, m, l0, F_h of the rod above
     prev[0] = params[P_THC]
     for i in range(4, 0, -1):
         row = table[i - 1]
-        st = _integrate_segment(i, F_L, m_common, params, codes, prev, row, res)
+        st = _integrate_segment(i, F_L, m_common, params, codes, prev, row, res, warm)
         if st != OK:
             return st
         prev[0], prev[1], prev[2], prev[3], prev[4] = row[C_TH1], row[C_DTH1], row[C_M], row[C_L0], row[C_FH]
@@ -205,28 +207,31 @@ def _sweep(F_L, m_common, params, codes, table, res):
 
 
 @njit(cache=True)
-def evaluate(F_L: float, params: np.ndarray, codes: np.ndarray, table: np.ndarray) -> int:
-    """Integrate the transition zone at lanyard tension F_L; fills table (4 x NCOL) and returns a status."""
+def evaluate(F_L: float, params: np.ndarray, codes: np.ndarray, table: np.ndarray, warm: np.ndarray) -> int:
+    """Integrate the transition zone at lanyard tension F_L; fills table (4 x NCOL) and returns a status.
+
+    warm (4,) holds starting guesses of the twist constants (NaN: none) and is updated with the result."""
     res = np.empty(RESULT_SIZE)
     table[:, :] = math.nan
     table[:, C_ITER] = 1.0
     if codes[K_TWIST] != tw.COMMON:
-        return _sweep(F_L, 0.0, params, codes, table, res)
+        return _sweep(F_L, 0.0, params, codes, table, res, warm)
     # common twist: one m for the whole zone, m = (C/A) sum(w_i) / (4 t), by secant
     R, t, A, C = params[P_R], params[P_T], params[P_A], params[P_C]
-    m0 = C / A * math.sin(params[P_THC]) * math.cos(params[P_THC]) / R
-    st = _sweep(F_L, m0, params, codes, table, res)
+    m0 = warm[0] if math.isfinite(warm[0]) else C / A * math.sin(params[P_THC]) * math.cos(params[P_THC]) / R
+    st = _sweep(F_L, m0, params, codes, table, res, warm)
     if st != OK:
         return st
     g0 = tw.twist_from_integral(table[:, C_W].sum(), 4.0 * t, A, C) - m0
     m1 = m0 + g0
     for it in range(tw.TWIST_MAX_ITER):
-        st = _sweep(F_L, m1, params, codes, table, res)
+        st = _sweep(F_L, m1, params, codes, table, res, warm)
         if st != OK:
             return st
         g1 = tw.twist_from_integral(table[:, C_W].sum(), 4.0 * t, A, C) - m1
         table[:, C_ITER] = it + 2
         if abs(g1) * R < tw.TWIST_TOL:
+            warm[0] = m1
             return OK
         if g1 == g0:
             return TWIST_NOT_CONVERGED
@@ -274,5 +279,5 @@ def integrate_zone(design: MastDesign, options: SolverOptions, lanyard_tension_N
     """The transition zone of ``design`` under ``options`` at lanyard tension F_L (compiled path)."""
     table = np.empty((4, NCOL))
     status = evaluate(float(lanyard_tension_N), parameters(design, options), option_codes(options, steps_per_rod),
-                      table)
+                      table, np.full(4, np.nan))
     return ZoneState(float(lanyard_tension_N), int(status), table)

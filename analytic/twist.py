@@ -16,7 +16,7 @@ PER_ROD, COMMON, ZERO = 0, 1, 2
 CODES = {"per_rod": PER_ROD, "common": COMMON, "zero": ZERO}
 
 #: fixed-point tolerance on m (1/m) and iteration cap
-TWIST_TOL = 1e-11
+TWIST_TOL = 1e-10
 TWIST_MAX_ITER = 200
 
 
