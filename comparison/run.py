@@ -65,13 +65,22 @@ def _config_value(config_class: type, name: str, text: str) -> Any:
     return text
 
 
+def _simulation_preset(name: str) -> MastDesign:
+    """A paper preset, or a simulation-only one such as ``smoke`` (exudyn_mast.presets, no Exudyn import)."""
+    try:
+        from exudyn_mast.presets import load_simulation_preset
+    except ImportError:
+        return load_preset(name)
+    return load_simulation_preset(name)
+
+
 def simulate_preset(preset: str, out_dir: Path, settings: dict[str, str] | None = None,
                     command: str = "") -> SimulationResults:
     """Run the Exudyn simulation of a preset (imported lazily), write it under ``out_dir`` and read it back.
 
     ``settings`` (``--sim-set NAME=VALUE``) change fields of the default ``exudyn_mast.SimulationConfig``.
     """
-    design = load_preset(preset)
+    design = _simulation_preset(preset)
     try:
         import exudyn_mast
         simulate, config_class = exudyn_mast.simulate, exudyn_mast.SimulationConfig

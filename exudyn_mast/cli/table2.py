@@ -27,7 +27,8 @@ def register(subparsers: argparse._SubParsersAction, name: str) -> None:
     source = parser.add_mutually_exclusive_group()
     source.add_argument("--sim-results", metavar="DIR",
                         help="simulation results folder (default: the committed run experiments/results/sss1)")
-    source.add_argument("--simulate", metavar="PRESET", help="run the Exudyn simulation of PRESET first (slow)")
+    source.add_argument("--simulate", metavar="PRESET",
+                        help="run the Exudyn simulation of PRESET first (sss1: slow; smoke: 6 bays)")
     parser.add_argument("--option", dest="option_sets", action="append", default=[], metavar="NAME=VALUE",
                         help="an extra numerical row with these solver options; NAME=VALUE[,NAME=VALUE...] "
                              "(repeatable, one row each)")

@@ -144,7 +144,8 @@ def test_sim_results_and_simulate_together_are_refused(tmp_path, sim_folder, cap
     assert "not allowed with" in one_line_error(capsys)
 
 
-def test_simulate_calls_exudyn_mast_simulate_with_the_preset_and_reads_what_it_wrote(tmp_path, monkeypatch):
+@pytest.mark.parametrize("preset", ["sss1", "smoke"])
+def test_simulate_calls_exudyn_mast_simulate_with_the_preset_and_reads_what_it_wrote(tmp_path, monkeypatch, preset):
     """Wiring only: a stand-in for exudyn_mast.simulate writes a SYNTHETIC folder (a full run takes far
     too long for a test); the real simulation is covered by tests/exudyn_mast/."""
     import exudyn_mast
@@ -155,16 +156,19 @@ def test_simulate_calls_exudyn_mast_simulate_with_the_preset_and_reads_what_it_w
         def write(self, out_dir):
             write_synthetic_results(Path(out_dir))
 
-    def simulate(design, config):
-        calls.append((design, config))
+    def simulate(design, config, command=""):
+        calls.append((design, config, command))
         return StandIn()
 
     monkeypatch.setattr(exudyn_mast, "simulate", simulate, raising=False)
     monkeypatch.setattr(exudyn_mast, "SimulationConfig", lambda: "default-config", raising=False)
-    assert run_cli("--simulate", "sss1", "--out", str(tmp_path / "out")) == 0
-    assert calls == [(load_preset("sss1"), "default-config")]
+    from exudyn_mast.presets import load_simulation_preset
+
+    assert run_cli("--simulate", preset, "--out", str(tmp_path / "out")) == 0
+    assert calls == [(load_simulation_preset(preset), "default-config",
+                      f"exudyn-mast table2 --simulate {preset} --out {tmp_path / 'out'}")]
     data, _, md = read_report(tmp_path / "out")
-    assert data["provenance"]["sim_how"] == "--simulate sss1"
+    assert data["provenance"]["sim_how"] == f"--simulate {preset}"
     assert Path(data["provenance"]["sim_folder"]).is_relative_to(tmp_path / "out")
 
 
