@@ -22,7 +22,7 @@ from analytic.design import MastDesign, to_dict
 from analytic.errors import NoRootError, SolverError
 from analytic.options import SolverOptions
 from analytic.rod import STEPS_PER_ROD, integrate_rod_path
-from analytic.transition_zone import (C_DTH0, C_FD, C_L0, C_LEN, C_M, C_MAX, C_MIN, C_P, C_TH0, C_TH1, COLUMNS,
+from analytic.transition_zone import (C_DTH0, C_L0, C_M, C_MAX, C_MIN, C_P, C_TH0, C_TH1, COLUMNS,
                                       NCOL, OK, STATUS_TEXT, evaluate, option_codes, parameters)
 
 #: admissible helical angles: [theta_deploy - tol, theta_coil + tol]
@@ -117,7 +117,7 @@ def scan_grid(design: MastDesign) -> np.ndarray:
 def solve(design: MastDesign, options: SolverOptions | None = None, steps_per_rod: int = STEPS_PER_ROD,
           **option_overrides: Any) -> TransitionZoneSolution:
     """Lanyard tension F_L of the standard shape (Figure 10); options as in :class:`SolverOptions`."""
-    options = (options or SolverOptions()).replace(**option_overrides) if option_overrides else (options or SolverOptions())
+    options = (options or SolverOptions()).replace(**option_overrides)
     problem = _Problem(design, options, steps_per_rod)
     grid = scan_grid(design)
     f_prev, r_prev = grid[0], problem.try_residual(grid[0])

@@ -3,7 +3,6 @@
 import math
 
 import numpy as np
-import pytest
 
 from analytic import SolverOptions, load_preset, solve
 from analytic.rod import (DTHETA, RESULT_SIZE, STEPS_PER_ROD, THETA, integrate_rod, integrate_rod_path,
