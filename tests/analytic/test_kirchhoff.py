@@ -52,3 +52,20 @@ def test_compressed_straight_rod_is_an_equilibrium_and_tension_restores():
     eps = 1e-6
     assert theta_second_derivative(eps, +50.0, 0.0, 0.0, R) > 0.0  # tension pushes theta further (saddle)
     assert theta_second_derivative(eps, -50.0, 0.0, 0.0, R) < 0.0  # compression pulls it back (pendulum)
+
+
+@pytest.mark.parametrize("theta, F_Z, M_0, omega", [(0.3, -5.0, 0.01, 2.0), (1.2, 3.0, -0.02, 6.0),
+                                                   (1.5, -12.0, 0.0, 0.5)])
+def test_eq2_is_the_euler_lagrange_equation_of_the_rod_energy(theta, F_Z, M_0, omega):
+    """A theta'' = dW/dtheta with W = A/2 sin^4/R^2 + C/2 omega^2 - F_Z cos - M_0 sin/R (omega = sin cos/R + phi',
+    phi' held): Eq. (2) with p = 2 F_Z/A (F_Z > 0 tension), l0 = M_0/A, m = C omega/A."""
+    phi_rate = omega - math.sin(theta) * math.cos(theta) / R
+
+    def W(th):
+        w = math.sin(th) * math.cos(th) / R + phi_rate
+        return A / 2 * math.sin(th) ** 4 / R**2 + C / 2 * w**2 - F_Z * math.cos(th) - M_0 * math.sin(th) / R
+
+    h = 1e-5
+    dW = (W(theta + h) - W(theta - h)) / (2 * h)
+    rhs = theta_second_derivative(theta, 2 * F_Z / A, M_0 / A, C * omega / A, R)
+    assert rhs == pytest.approx(dW / A, rel=1e-7, abs=1e-6)
