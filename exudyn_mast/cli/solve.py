@@ -1,4 +1,4 @@
-"""``exudyn-mast solve``: the lanyard tension F_L of the paper's Section 2 method (Figure 10).
+"""Lanyard tension F_L of the standard shape by the paper's Section 2 method (Figure 10 iteration).
 
     exudyn-mast solve [--preset sss1] [--design FILE.toml] [--set FIELD=VALUE]... [--option NAME=VALUE]...
                       [--json] [--figures DIR]
@@ -21,7 +21,8 @@ def register(subparsers: argparse._SubParsersAction, name: str) -> None:
                                    description=__doc__.splitlines()[0])
     add_design_arguments(parser)
     parser.add_argument("--option", dest="options", action="append", default=[], metavar="NAME=VALUE",
-                        help=f"solver option (repeatable); {choices}; {STIFFNESS}: number or 'design'")
+                        help=f"solver option (repeatable); {choices}; {STIFFNESS}: number or 'design'; "
+                             "defaults per_rod, balance, continuous, eq6, none (docs/analytic.md)")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     parser.add_argument("--figures", metavar="DIR", help="write Figure 17 (a), (b) PNGs into DIR")
     parser.set_defaults(run=run)
