@@ -15,17 +15,18 @@ from analytic.solver import TransitionZoneSolution  # noqa: E402
 
 
 def helical_angle_figure(solution: TransitionZoneSolution, path: str | Path) -> Path:
-    """Figure 17 (a): theta(s) over segments 4..1, the hinges marked, Eq. (6)'s linear assumption dotted."""
+    """Figure 17 (a): theta(s) over segments N..1 (4..1 in the paper), the hinges marked, Eq. (6)'s linear assumption dotted."""
     d = solution.design
-    t = d.batten_pitch_m
+    t, n = d.batten_pitch_m, d.transition_segments
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    ax.plot(solution.arc_length_m * 1e3, np.degrees(solution.helical_angle_rad), "b-", label="Eq. (2), rods 4 to 1")
-    s_lin = np.array([0.0, 3 * t, 4 * t])
+    ax.plot(solution.arc_length_m * 1e3, np.degrees(solution.helical_angle_rad), "b-", label=f"Eq. (2), rods {n} to 1")
+    s_lin = np.array([0.0, (n - 1) * t, n * t])
     ax.plot(s_lin * 1e3, [d.theta_coil_deg, d.theta_deploy_deg, d.theta_deploy_deg], "r:",
             label="Eq. (6) linear assumption")
-    ax.plot(np.arange(5) * t * 1e3, solution.theta_at_hinges_deg, "ko", ms=4, label="hinges (battens 5..1)")
-    for k in range(4):
-        ax.text((k + 0.5) * t * 1e3, d.theta_coil_deg * 1.02, f"segment {4 - k}", ha="center", fontsize=8)
+    ax.plot(np.arange(n + 1) * t * 1e3, solution.theta_at_hinges_deg, "ko", ms=4,
+            label=f"hinges (battens {n + 1}..1)")
+    for k in range(n):
+        ax.text((k + 0.5) * t * 1e3, d.theta_coil_deg * 1.02, f"segment {n - k}", ha="center", fontsize=8)
     ax.set_xlabel("arc length s from the coiled end (mm)")
     ax.set_ylabel("helical angle theta (deg)")
     ax.set_title(f"{d.name}: F_L = {solution.lanyard_tension_N:.3f} N (energy bound {solution.energy_bound_N:.2f} N)",
@@ -45,8 +46,8 @@ def centreline_figure(solution: TransitionZoneSolution, path: str | Path) -> Pat
         c, s = math.cos(2 * math.pi * k / 3), math.sin(2 * math.pi * k / 3)
         x, y = c * xyz[:, 0] - s * xyz[:, 1], s * xyz[:, 0] + c * xyz[:, 1]
         ax.plot(x, y, xyz[:, 2], "b-" if k == 0 else "c-", lw=1.5 if k == 0 else 0.8)
-    n = (len(xyz) - 1) // 4
-    ax.plot(xyz[::n, 0], xyz[::n, 1], xyz[::n, 2], "ko", ms=3)
+    step = (len(xyz) - 1) // solution.design.transition_segments
+    ax.plot(xyz[::step, 0], xyz[::step, 1], xyz[::step, 2], "ko", ms=3)
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     ax.set_zlabel("z from the coil (mm)")

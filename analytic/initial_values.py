@@ -2,7 +2,8 @@
 
 theta is continuous at every hinge (the hinge clamps both rod ends: theta_i(0) = theta_{i+1}(t), Eq. (7a)).
 The slope:
-  * ``exit_slope = eq6``: dtheta_4/ds(0) = (theta_deploy - theta_coil) / (3 t), the paper's linear estimate;
+  * ``exit_slope = eq6``: dtheta_4/ds(0) = (theta_deploy - theta_coil) / (3 t), the paper's linear estimate
+    ((N - 1) t for a zone of N segments);
     ``zero``: dtheta_4/ds(0) = 0, a smooth exit from the uniform coiled helix.
   * ``slope_rule = eq7``: dtheta_i/ds(0) (m_i - 3 sin(2 theta)/(2R)) = dtheta_{i+1}/ds(t) (m_{i+1} - ...),
     the continuity of the radial shear force Q_r = -A theta' (m - 3 sin 2theta / (2R)) (docs/analytic.md);
@@ -25,10 +26,12 @@ SINGULAR_TOL = 1e-9
 
 
 @njit(cache=True)
-def exit_slope(theta_coil: float, theta_deploy: float, pitch: float, rule: int) -> float:
-    """Eq. (6b) (rule EQ6) or a smooth exit (rule ZERO_SLOPE): dtheta_4/ds at s = 0."""
+def exit_slope(theta_coil: float, theta_deploy: float, pitch: float, rule: int, segments: int = 4) -> float:
+    """Eq. (6b) (rule EQ6) or a smooth exit (rule ZERO_SLOPE): dtheta_N/ds at s = 0 of the rod at the coil.
+
+    (6) assumes theta linear over segments 2..N (segment 1 at theta_deploy): slope over (N - 1) t, 3 t for N = 4."""
     if rule == EQ6:
-        return (theta_deploy - theta_coil) / (3.0 * pitch)
+        return (theta_deploy - theta_coil) / ((segments - 1) * pitch)
     return 0.0
 
 

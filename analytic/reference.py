@@ -20,10 +20,10 @@ from analytic.rod import ALPHA, DTHETA, HEIGHT, THETA, THETA_MAX, THETA_MIN, TWI
 
 
 def zone_reference(design: MastDesign, options: SolverOptions, F_L: float) -> list[dict[str, float]]:
-    """Rods 4..1 at lanyard tension F_L; one dict per rod (rod 4 first)."""
+    """Rods N..1 at lanyard tension F_L; one dict per rod (rod N first)."""
     if options.diagonal == "inextensible":
         raise NotImplementedError("reference path: diagonal = none | elastic")
-    R, t = design.coil_radius_m, design.batten_pitch_m
+    R, t, n = design.coil_radius_m, design.batten_pitch_m, design.transition_segments
     A, C = design.bending_stiffness_Nm2, design.torsional_stiffness_Nm2
     k = options.diagonal_stiffness_N_per_m or design_stiffness(design)
     l_d = deployed_length(R, t)
@@ -41,7 +41,7 @@ def zone_reference(design: MastDesign, options: SolverOptions, F_L: float) -> li
                 fy_above = A / R * (above["l0"] - above["m"] * math.cos(th) - math.sin(th) ** 3 / R)
                 l0 = R / A * (fy_above + above["f_h"] - f_h) + m * math.cos(th) + math.sin(th) ** 3 / R
             if above is None:
-                dth0 = (design.theta_deploy_rad - design.theta_coil_rad) / (3 * t) if options.exit_slope == "eq6" else 0.0
+                dth0 = (design.theta_deploy_rad - design.theta_coil_rad) / ((n - 1) * t) if options.exit_slope == "eq6" else 0.0
             elif options.slope_rule == "continuous":
                 dth0 = above["dtheta_end"]
             else:
@@ -78,7 +78,7 @@ def zone_reference(design: MastDesign, options: SolverOptions, F_L: float) -> li
 
     def sweep(m_common: float) -> list[dict]:
         rods, above = [], None
-        for i in (4, 3, 2, 1):
+        for i in range(n, 0, -1):
             above = segment(i, above, m_common)
             rods.append(above)
         return rods
@@ -88,7 +88,7 @@ def zone_reference(design: MastDesign, options: SolverOptions, F_L: float) -> li
     if options.twist_rule == "per_rod":
         return sweep(math.nan)
     th = design.theta_coil_rad
-    m = newton(lambda mm: C / A * sum(r["w"] for r in sweep(mm)) / (4 * t) - mm,
+    m = newton(lambda mm: C / A * sum(r["w"] for r in sweep(mm)) / (n * t) - mm,
                C / A * math.sin(th) * math.cos(th) / R, tol=1e-13, maxiter=100)
     return sweep(m)
 

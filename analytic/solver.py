@@ -22,7 +22,7 @@ from analytic.design import MastDesign, to_dict
 from analytic.errors import NoRootError, SolverError
 from analytic.options import SolverOptions
 from analytic.rod import STEPS_PER_ROD, integrate_rod_path
-from analytic.transition_zone import (C_DTH0, C_L0, C_M, C_MAX, C_MIN, C_P, C_TH0, C_TH1, COLUMNS,
+from analytic.transition_zone import (C_DTH0, C_L0, C_M, C_MAX, C_MIN, C_P, C_TH0, C_TH1, COLUMNS, K_STEPS,
                                       NCOL, OK, STATUS_TEXT, evaluate, option_codes, parameters)
 
 #: admissible helical angles: [theta_deploy - tol, theta_coil + tol]
@@ -83,9 +83,10 @@ class _Problem:
     def __init__(self, design: MastDesign, options: SolverOptions, steps_per_rod: int):
         self.design, self.options = design, options
         self.params = parameters(design, options)
-        self.codes = option_codes(options, steps_per_rod)
-        self.table = np.empty((4, NCOL))
-        self.warm = np.full(4, np.nan)  # twist constants of the last evaluation: secant starting guesses
+        self.codes = option_codes(options, steps_per_rod, design.transition_segments)
+        n = design.transition_segments
+        self.table = np.empty((n, NCOL))
+        self.warm = np.full(n, np.nan)  # twist constants of the last evaluation: secant starting guesses
         self.history: list[tuple[float, int, float, bool]] = []  # F_L, status, residual, admissible
 
     def residual(self, F_L: float) -> float:
@@ -174,9 +175,9 @@ def _solution(problem: _Problem, root: tuple[float, int], bracket: tuple[float, 
     F_L, iterations = root
     d, table = problem.design, problem.table.copy()
     residual = float(table[0, C_TH1] - d.theta_deploy_rad)
-    s, theta, psi, z = profile(table, d, int(problem.codes[-1]))
-    hinges = [table[i, C_TH0] for i in (3, 2, 1, 0)] + [table[0, C_TH1]]
-    rods = {name: table[::-1, j].tolist() for j, name in enumerate(COLUMNS)}  # rod 4 first
+    s, theta, psi, z = profile(table, d, int(problem.codes[K_STEPS]))
+    hinges = list(table[::-1, C_TH0]) + [table[0, C_TH1]]  # N + 1 hinges, coiled end first
+    rods = {name: table[::-1, j].tolist() for j, name in enumerate(COLUMNS)}  # rod N first
     if not np.all(np.isfinite(theta)):
         raise SolverError(f"profile at F_L = {F_L:.6g} N is not finite")
     return TransitionZoneSolution(
@@ -193,7 +194,7 @@ def profile(table: np.ndarray, design: MastDesign, steps_per_rod: int = STEPS_PE
     t, R = design.batten_pitch_m, design.coil_radius_m
     parts_s, parts_th, parts_psi, parts_z = [], [], [], []
     psi0 = z0 = 0.0
-    for k, row in enumerate(table[::-1]):  # rod 4, 3, 2, 1
+    for k, row in enumerate(table[::-1]):  # rod N, ..., 2, 1
         path = integrate_rod_path(row[C_TH0], row[C_DTH0], row[C_P], row[C_L0], row[C_M], R, t, steps_per_rod)
         first = 0 if k == 0 else 1  # the hinge point is shared with the rod above
         parts_s.append(k * t + np.linspace(0.0, t, steps_per_rod + 1)[first:])

@@ -25,7 +25,7 @@ from analytic.options import SolverOptions
 from analytic.rod import ALPHA, DTHETA, HEIGHT, RESULT_SIZE, STEPS_PER_ROD, THETA, THETA_MAX, THETA_MIN
 from analytic.rod import TWIST_INTEGRAL, integrate_rod
 
-#: columns of the per-rod table (row 0 = rod 1 ... row 3 = rod 4)
+#: columns of the per-rod table (row 0 = rod 1 ... row N-1 = rod N; N = transition_segments, 4 in the paper)
 COLUMNS = ("theta_start_rad", "dtheta_start_per_m", "p_per_m2", "l0_per_m", "m_per_m", "diagonal_tension_N",
            "theta_end_rad", "dtheta_end_per_m", "alpha_rad", "height_m", "twist_integral", "theta_min_rad",
            "theta_max_rad", "diagonal_length_m", "axial_force_N", "diagonal_axial_N",
@@ -37,7 +37,7 @@ NCOL = len(COLUMNS)
 #: parameter vector layout
 P_R, P_T, P_A, P_C, P_THC, P_THD, P_K, P_T0, P_LD = range(9)
 #: option code vector layout
-K_TWIST, K_TORQUE, K_SLOPE, K_EXIT, K_DIAG, K_STEPS = range(6)
+K_TWIST, K_TORQUE, K_SLOPE, K_EXIT, K_DIAG, K_STEPS, K_SEGMENTS = range(7)
 
 OK, TWIST_NOT_CONVERGED, NO_DIAGONAL_EQUILIBRIUM, SLOPE_SINGULAR, NOT_FINITE, DIRECTION_NOT_CONVERGED = range(6)
 STATUS_TEXT = {OK: "ok", TWIST_NOT_CONVERGED: "twist fixed point (Eq. 5) did not converge",
@@ -69,12 +69,12 @@ def _integrate_given(i, F_L, m, fd, params, codes, prev, row, res):
         f_v, f_h = fd * e_v, fd * e_h
         f_z = fb.axial_force(F_L, f_v)
         p = axial_constant(f_z, A)
-        if i == 4 or codes[K_TORQUE] == fb.BALANCE:
+        if i == codes[K_SEGMENTS] or codes[K_TORQUE] == fb.BALANCE:
             l0 = fb.torque_constant_balance(f_h, R, A)
         else:
             l0 = fb.torque_constant_propagate(prev[3], prev[2], m, th0, prev[4], f_h, R, A)
-        if i == 4:
-            dth0 = iv.exit_slope(params[P_THC], params[P_THD], t, codes[K_EXIT])
+        if i == codes[K_SEGMENTS]:
+            dth0 = iv.exit_slope(params[P_THC], params[P_THD], t, codes[K_EXIT], codes[K_SEGMENTS])
         else:
             dth0 = iv.slope_transfer(prev[1], prev[2], m, th0, R, codes[K_SLOPE])
             if math.isnan(dth0):
@@ -194,10 +194,10 @@ def _integrate_segment(i, F_L, m_common, params, codes, prev, row, res, warm):
 
 @njit(cache=True)
 def _sweep(F_L, m_common, params, codes, table, res, warm):
-    """Rods 4, 3, 2, 1 in turn with the state carried across each hinge."""
+    """Rods N, ..., 2, 1 in turn (N = 4 in the paper) with the state carried across each hinge."""
     prev = np.zeros(5)  # theta at the hinge, dtheta/ds of the rod above, m, l0, F_h of the rod above
     prev[0] = params[P_THC]
-    for i in range(4, 0, -1):
+    for i in range(codes[K_SEGMENTS], 0, -1):
         row = table[i - 1]
         st = _integrate_segment(i, F_L, m_common, params, codes, prev, row, res, warm)
         if st != OK:
@@ -208,9 +208,9 @@ def _sweep(F_L, m_common, params, codes, table, res, warm):
 
 @njit(cache=True)
 def evaluate(F_L: float, params: np.ndarray, codes: np.ndarray, table: np.ndarray, warm: np.ndarray) -> int:
-    """Integrate the transition zone at lanyard tension F_L; fills table (4 x NCOL) and returns a status.
+    """Integrate the transition zone at lanyard tension F_L; fills table (N x NCOL) and returns a status.
 
-    warm (4,) holds starting guesses of the twist constants (NaN: none) and is updated with the result."""
+    warm (N,) holds starting guesses of the twist constants (NaN: none) and is updated with the result."""
     res = np.empty(RESULT_SIZE)
     table[:, :] = math.nan
     table[:, C_ITER] = 1.0
@@ -222,13 +222,13 @@ def evaluate(F_L: float, params: np.ndarray, codes: np.ndarray, table: np.ndarra
     st = _sweep(F_L, m0, params, codes, table, res, warm)
     if st != OK:
         return st
-    g0 = tw.twist_from_integral(table[:, C_W].sum(), 4.0 * t, A, C) - m0
+    g0 = tw.twist_from_integral(table[:, C_W].sum(), codes[K_SEGMENTS] * t, A, C) - m0
     m1 = m0 + g0
     for it in range(tw.TWIST_MAX_ITER):
         st = _sweep(F_L, m1, params, codes, table, res, warm)
         if st != OK:
             return st
-        g1 = tw.twist_from_integral(table[:, C_W].sum(), 4.0 * t, A, C) - m1
+        g1 = tw.twist_from_integral(table[:, C_W].sum(), codes[K_SEGMENTS] * t, A, C) - m1
         table[:, C_ITER] = it + 2
         if abs(g1) * R < tw.TWIST_TOL:
             warm[0] = m1
@@ -250,15 +250,16 @@ def parameters(design: MastDesign, options: SolverOptions) -> np.ndarray:
                      design.diagonal_pretension_N, dg.deployed_length(design.coil_radius_m, design.batten_pitch_m)])
 
 
-def option_codes(options: SolverOptions, steps_per_rod: int = STEPS_PER_ROD) -> np.ndarray:
+def option_codes(options: SolverOptions, steps_per_rod: int = STEPS_PER_ROD, segments: int = 4) -> np.ndarray:
+    """The integer code vector of :func:`evaluate`: option codes, RK4 steps per rod, number of segments."""
     return np.array([tw.CODES[options.twist_rule], fb.CODES[options.torque_rule],
                      iv.SLOPE_CODES[options.slope_rule], iv.EXIT_CODES[options.exit_slope],
-                     dg.CODES[options.diagonal], steps_per_rod], dtype=np.int64)
+                     dg.CODES[options.diagonal], steps_per_rod, segments], dtype=np.int64)
 
 
 @dataclass(frozen=True)
 class ZoneState:
-    """The transition zone at one F_L: status and the per-rod table (row 0 = rod 1 ... row 3 = rod 4)."""
+    """The transition zone at one F_L: status and the per-rod table (row 0 = rod 1 ... row N-1 = rod N)."""
 
     lanyard_tension_N: float
     status: int
@@ -270,14 +271,15 @@ class ZoneState:
         return float(self.table[0, C_TH1])
 
     def column(self, name: str) -> np.ndarray:
-        """One column of the table, rod 4 first (coiled end to deployed end)."""
+        """One column of the table, rod N first (coiled end to deployed end)."""
         return self.table[::-1, COLUMNS.index(name)].copy()
 
 
 def integrate_zone(design: MastDesign, options: SolverOptions, lanyard_tension_N: float,
                    steps_per_rod: int = STEPS_PER_ROD) -> ZoneState:
     """The transition zone of ``design`` under ``options`` at lanyard tension F_L (compiled path)."""
-    table = np.empty((4, NCOL))
-    status = evaluate(float(lanyard_tension_N), parameters(design, options), option_codes(options, steps_per_rod),
-                      table, np.full(4, np.nan))
+    n = design.transition_segments
+    table = np.empty((n, NCOL))
+    status = evaluate(float(lanyard_tension_N), parameters(design, options),
+                      option_codes(options, steps_per_rod, n), table, np.full(n, np.nan))
     return ZoneState(float(lanyard_tension_N), int(status), table)

@@ -122,3 +122,13 @@ def test_every_option_combination_gives_a_standard_shape_or_a_no_root_report():
         assert r.helical_angle_rad.min() >= SSS1.theta_deploy_rad - ADMISSIBILITY_TOL_RAD
         assert math.isfinite(r.lanyard_tension_N) and r.lanyard_tension_N > 0
     assert solved >= 10
+
+
+@pytest.mark.parametrize("segments", [3, 5])
+def test_number_of_transition_segments_is_honoured(segments):
+    d = SSS1.replace(transition_segments=segments)
+    r = solve(d)
+    assert len(r.theta_at_hinges_deg) == segments + 1
+    assert r.arc_length_m[-1] == pytest.approx(segments * d.batten_pitch_m)
+    assert abs(r.residual_rad) < 1e-9
+    assert r.lanyard_tension_N != pytest.approx(solve(SSS1).lanyard_tension_N, rel=1e-3)
