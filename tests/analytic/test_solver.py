@@ -132,3 +132,20 @@ def test_number_of_transition_segments_is_honoured(segments):
     assert r.arc_length_m[-1] == pytest.approx(segments * d.batten_pitch_m)
     assert abs(r.residual_rad) < 1e-9
     assert r.lanyard_tension_N != pytest.approx(solve(SSS1).lanyard_tension_N, rel=1e-3)
+
+
+def test_no_root_keeps_what_was_computed():
+    with pytest.raises(NoRootError) as info:
+        solve(SSS1, diagonal="inextensible")
+    history = info.value.history
+    assert len(history) >= 20 and all(len(item) == 4 for item in history)
+
+
+def test_zone_state_at_the_default_root(default):
+    from analytic.transition_zone import integrate_zone
+
+    state = integrate_zone(SSS1, default.options, default.lanyard_tension_N)
+    assert state.status == 0
+    assert state.theta_end_rad == pytest.approx(SSS1.theta_deploy_rad, abs=1e-8)
+    np.testing.assert_allclose(np.degrees(state.column("theta_start_rad")), default.theta_at_hinges_deg[:-1],
+                               atol=1e-8)
