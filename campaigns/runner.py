@@ -9,6 +9,7 @@ holding the store writes them (workers need not share its file system).
 from __future__ import annotations
 
 import importlib
+import math
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -68,11 +69,19 @@ class SimulationModel:
 
         fields = {k: v for k, v in inputs.items() if k not in self.config_names}
         config = {**self.config, **{k: v for k, v in inputs.items() if k in self.config_names}}
-        result = exudyn_mast.simulate(from_dict({**self.design, **fields}), exudyn_mast.SimulationConfig(**config))
+        try:
+            result = exudyn_mast.simulate(from_dict({**self.design, **fields}), exudyn_mast.SimulationConfig(**config))
+        except SolverError as exc:  # the simulation keeps what it computed: store it with the error
+            partial = getattr(exc, "result", None)
+            if partial is None:
+                raise
+            raise RunFailed(one_line(exc), _result_files(partial)) from None
         summary = result.summary
-        with tempfile.TemporaryDirectory(prefix="exudyn-mast-run-") as tmp:
-            result.write(tmp)
-            files = {str(p.relative_to(tmp)): p.read_bytes() for p in sorted(Path(tmp).rglob("*")) if p.is_file()}
+        files = _result_files(result)
+        mean = summary.get("phase_b_mean_N")
+        if mean is None or not math.isfinite(float(mean)):
+            raise RunFailed("SolverError: the simulation did not reach phase B (no phase_b_mean_N in its summary); "
+                            "lengthen duration_s or use more bays", files)
         outputs = {OUTPUT: float(summary["phase_b_mean_N"])}
         for key in ("phase_b_min_N", "phase_b_max_N"):
             if key in summary:
@@ -81,6 +90,21 @@ class SimulationModel:
         if residual is not None:
             outputs["energy_relative_residual"] = float(residual)
         return outputs, files
+
+
+class RunFailed(Exception):
+    """A failed run that still produced files worth keeping (e.g. a simulation's series up to the failure)."""
+
+    def __init__(self, message: str, files: dict[str, bytes]) -> None:
+        super().__init__(message)
+        self.files = files
+
+
+def _result_files(result: Any) -> dict[str, bytes]:
+    """The files ``result.write(folder)`` produces, as relative path -> bytes."""
+    with tempfile.TemporaryDirectory(prefix="exudyn-mast-run-") as tmp:
+        result.write(tmp)
+        return {str(p.relative_to(tmp)): p.read_bytes() for p in sorted(Path(tmp).rglob("*")) if p.is_file()}
 
 
 @dataclass(frozen=True)
@@ -114,9 +138,10 @@ def function_ref(fn: Callable[..., Any]) -> str:
     return ref
 
 
-def _one_line(exc: BaseException) -> str:
+def one_line(exc: BaseException) -> str:
+    """``Class: message`` on one line (the error column of a results row)."""
     text = " ".join(str(exc).split()) or "(no message)"
-    return f"{type(exc).__name__}: {text}"
+    return text if isinstance(exc, RunFailed) else f"{type(exc).__name__}: {text}"
 
 
 def evaluate(model: Any, run_id: str, inputs: dict[str, Any]) -> RunResult:
@@ -128,8 +153,8 @@ def evaluate(model: Any, run_id: str, inputs: dict[str, Any]) -> RunResult:
         row.update(outputs)
         row.update(status="ok", error="")
     except Exception as exc:  # a failing run is recorded, never fatal
-        files = {}
-        row.update(status="failed", error=_one_line(exc))
+        files = getattr(exc, "files", {}) if isinstance(exc, RunFailed) else {}
+        row.update(status="failed", error=one_line(exc))
     row["wall_time_s"] = time.perf_counter() - start
     return RunResult(row, files)
 

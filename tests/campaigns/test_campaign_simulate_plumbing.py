@@ -10,7 +10,7 @@ import pytest
 
 import campaigns
 import exudyn_mast
-from analytic.errors import DesignError
+from analytic.errors import DesignError, SolverError
 
 
 @dataclass(frozen=True)
@@ -34,7 +34,14 @@ class FakeResult:
 def fake_simulate(design, config):
     if config.speed_m_per_s > 0.05:
         raise RuntimeError("step size below min_step_s at t = 1.2 s")
-    return FakeResult(design, config)
+    if config.speed_m_per_s > 0.04:
+        error = SolverError("Newton failed at t = 0.8 s")
+        error.result = FakeResult(design, config)  # what was computed before the failure
+        raise error
+    result = FakeResult(design, config)
+    if config.duration_s is not None and config.duration_s < 1:
+        result.summary["phase_b_mean_N"] = None  # too short to reach phase B
+    return result
 
 
 @pytest.fixture
@@ -67,3 +74,17 @@ def test_unknown_simulation_setting_and_option_with_simulate_are_refused(fake_si
                         workers=1)
     with pytest.raises(DesignError, match="unknown field or simulation setting 'twist_rule'"):
         campaigns.sweep(["twist_rule=zero,per_rod"], simulate=True, out=tmp_path, workers=1)
+
+
+def test_failed_simulations_keep_what_they_computed(fake_simulation, tmp_path):
+    campaigns.sweep(["speed_m_per_s=0.045", "duration_s=0.5,2"], simulate=True, out=tmp_path / "a", workers=1,
+                    progress=False, plots=False)
+    with open(tmp_path / "a" / "results.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert rows[0]["error"] == "SolverError: Newton failed at t = 0.8 s"
+    assert (tmp_path / "a" / "runs" / "r000000" / "timeseries.csv").exists()
+    campaigns.sweep(["duration_s=0.5"], simulate=True, out=tmp_path / "b", workers=1, progress=False, plots=False)
+    with open(tmp_path / "b" / "results.csv", newline="") as handle:
+        row = next(csv.DictReader(handle))
+    assert row["status"] == "failed" and "did not reach phase B" in row["error"]
+    assert (tmp_path / "b" / "runs" / "r000000" / "summary.json").exists()
