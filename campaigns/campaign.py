@@ -33,6 +33,33 @@ def plain(value: Any) -> Any:
     return value
 
 
+def source_fingerprint(packages: tuple[str, ...], libraries: tuple[str, ...] = (), exclude: tuple[str, ...] = ()) -> str:
+    """SHA-256 of the Python sources of ``packages`` (minus ``exclude`` sub-folders) and the versions of
+    ``libraries``: part of a model's definition, so results of edited solver code are never mixed in."""
+    import importlib
+    from importlib.metadata import PackageNotFoundError, version
+    from pathlib import Path
+
+    digest = hashlib.sha256()
+    for name in packages:
+        module = importlib.import_module(name)
+        root = Path(module.__file__).parent if module.__file__ else None
+        if root is None:
+            continue
+        for path in sorted(root.rglob("*.py")):
+            relative = path.relative_to(root)
+            if any(relative.parts[: len(Path(e).parts)] == Path(e).parts for e in exclude):
+                continue
+            digest.update(f"{name}/{relative.as_posix()}\0".encode())
+            digest.update(path.read_bytes())
+    for lib in libraries:
+        try:
+            digest.update(f"{lib}=={version(lib)}\0".encode())
+        except PackageNotFoundError:
+            digest.update(f"{lib} absent\0".encode())
+    return digest.hexdigest()[:16]
+
+
 def canonical_json(value: Any) -> str:
     return json.dumps(plain(value), sort_keys=True, separators=(",", ":"), allow_nan=False)
 

@@ -18,6 +18,7 @@ from typing import Any, Callable
 
 from analytic.design import from_dict
 from analytic.errors import DesignError, SolverError
+from campaigns.campaign import source_fingerprint
 
 #: the quantity every campaign reports and every study analyses
 OUTPUT = "lanyard_tension_N"
@@ -38,9 +39,10 @@ class AnalyticModel:
     design: dict[str, Any]
     options: dict[str, str]
     option_names: tuple[str, ...]
+    code: str = ""  # source fingerprint of the analytic package (campaign.source_fingerprint)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"kind": "analytic", "design": self.design, "options": self.options}
+        return {"kind": "analytic", "design": self.design, "options": self.options, "code": self.code}
 
     def evaluate(self, inputs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, bytes]]:
         from analytic import SolverOptions, solve
@@ -60,9 +62,10 @@ class SimulationModel:
     design: dict[str, Any]
     config: dict[str, Any]
     config_names: tuple[str, ...]
+    code: str = ""  # source fingerprint of the model packages and Exudyn's version
 
     def to_dict(self) -> dict[str, Any]:
-        return {"kind": "simulate", "design": self.design, "config": self.config}
+        return {"kind": "simulate", "design": self.design, "config": self.config, "code": self.code}
 
     def evaluate(self, inputs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, bytes]]:
         import exudyn_mast  # lazily: imports Exudyn only when a simulation runs
@@ -112,9 +115,10 @@ class FunctionModel:
     """A Python function ``f(inputs: dict) -> float | dict`` named ``"module:function"`` (scripts, tests)."""
 
     ref: str
+    code: str = ""  # source fingerprint of the function's module
 
     def to_dict(self) -> dict[str, Any]:
-        return {"kind": "function", "ref": self.ref}
+        return {"kind": "function", "ref": self.ref, "code": self.code}
 
     def evaluate(self, inputs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, bytes]]:
         value = resolve_function(self.ref)(dict(inputs))
@@ -136,6 +140,13 @@ def function_ref(fn: Callable[..., Any]) -> str:
     if "<" in ref or resolve_function(ref) is not fn:
         raise TypeError(f"{ref} is not importable by name; define the model at module level")
     return ref
+
+
+def _module_fingerprint(module: str) -> str:
+    import hashlib
+
+    path = getattr(importlib.import_module(module), "__file__", None)
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16] if path else ""
 
 
 def one_line(exc: BaseException) -> str:
@@ -186,7 +197,9 @@ def build_model(mode: str, design: Any = None, options: dict[str, str] | None = 
     if mode == "function":
         if function is None:
             raise TypeError("a function campaign needs model=<importable function>")
-        return FunctionModel(function if isinstance(function, str) else function_ref(function))
+        ref = function if isinstance(function, str) else function_ref(function)
+        resolve_function(ref)  # importable now, or a clear error before anything runs
+        return FunctionModel(ref, _module_fingerprint(ref.partition(":")[0]))
     base = load_preset(design) if isinstance(design, str) else (design or load_preset("sss1"))
     if not isinstance(base, MastDesign):
         raise TypeError(f"design must be a MastDesign or a preset name, not {type(base).__name__}")
@@ -201,7 +214,8 @@ def build_model(mode: str, design: Any = None, options: dict[str, str] | None = 
             if name not in known:
                 raise DesignError(f"unknown solver option {name!r}: allowed {', '.join(known)}")
         check_options(options)
-        return AnalyticModel(to_dict(base), options, tuple(known))
+        return AnalyticModel(to_dict(base), options, tuple(known),
+                             source_fingerprint(("analytic",), ("numpy", "scipy", "numba")))
     if mode == "simulate":
         if options:
             raise DesignError("--option sets the analytic solver; it has no effect with --simulate")
@@ -210,6 +224,8 @@ def build_model(mode: str, design: Any = None, options: dict[str, str] | None = 
         for name in config:
             if name not in known:
                 raise DesignError(f"unknown simulation setting {name!r}: allowed {', '.join(known)}")
-        return SimulationModel(to_dict(base), config, tuple(known))
+        return SimulationModel(to_dict(base), config, tuple(known),
+                               source_fingerprint(("analytic", "exudyn_mast"), ("exudyn", "numpy", "scipy"),
+                                                  exclude=("cli",)))
     raise DesignError(f"unknown campaign mode {mode!r}: allowed analytic, simulate, function")
 

@@ -74,3 +74,14 @@ def test_hash_is_stable_across_processes_and_changes_with_the_definition():
 def test_results_columns_cannot_be_input_names():
     with pytest.raises(DesignError, match="results column"):
         parse_axis("status=1,2", "function")
+
+
+def test_editing_the_model_code_makes_another_campaign(tmp_path, monkeypatch):
+    module = tmp_path / "edited_model.py"
+    module.write_text("def f(v):\n    return v['x']\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    before = sweep_campaign(["x=1,2"], model="edited_model:f")[0]
+    module.write_text("def f(v):\n    return 2 * v['x']  # a bug fix\n")
+    after = sweep_campaign(["x=1,2"], model="edited_model:f")[0]
+    assert before.definition()["points"] == after.definition()["points"]
+    assert before.hash != after.hash
