@@ -77,6 +77,8 @@ def run_campaign(campaign: Campaign, folder: str | Path, *, workers: int | None 
         failed = sum(1 for r in store.rows() if r["status"] != "ok") if skipped else 0
         own = executor is None
         if todo and executor is None:
+            if scheduler is None and workers != 1 and hasattr(campaign.model, "warm_up"):
+                campaign.model.warm_up()  # before the pool forks
             executor = make_executor(workers, scheduler)
         bar = tqdm(total=len(campaign), initial=skipped, unit="run", desc=campaign.kind, file=sys.stderr,
                    disable=not progress, dynamic_ncols=True, smoothing=0.05)

@@ -44,6 +44,13 @@ class AnalyticModel:
     def to_dict(self) -> dict[str, Any]:
         return {"kind": "analytic", "design": self.design, "options": self.options, "code": self.code}
 
+    def warm_up(self) -> None:
+        """Solve the base design once here, so that forked pool workers inherit the compiled integrator."""
+        try:
+            self.evaluate({})
+        except Exception:  # noqa: BLE001 - the base design may itself have no root; the runs will say so
+            pass
+
     def evaluate(self, inputs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, bytes]]:
         from analytic import SolverOptions, solve
 
