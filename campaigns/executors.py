@@ -41,8 +41,10 @@ class InlineExecutor:
         pass
 
 
-def _exit_with_parent(parent: int) -> None:
-    """Pool worker initializer: leave when the campaign process dies (e.g. SIGKILL), instead of lingering."""
+def _exit_with_parent() -> None:
+    """Pool worker initializer: leave when the parent dies (e.g. the campaign is SIGKILLed), instead of
+    lingering. The parent is the campaign process (fork) or the forkserver, which ends with it."""
+    parent = os.getppid()
 
     def watch() -> None:
         while os.getppid() == parent:
@@ -58,7 +60,7 @@ class LocalExecutor:
     def __init__(self, workers: int | None = None) -> None:
         self.workers = workers or os.cpu_count() or 1
         self.description = f"local pool of {self.workers} processes"
-        self._pool = ProcessPoolExecutor(self.workers, initializer=_exit_with_parent, initargs=(os.getpid(),))
+        self._pool = ProcessPoolExecutor(self.workers, initializer=_exit_with_parent)
 
     def submit_all(self, fn: Callable[..., Any], tasks: Iterable[tuple]) -> Iterator[Any]:
         pending = {self._pool.submit(fn, *args) for args in tasks}
