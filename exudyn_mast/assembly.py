@@ -43,6 +43,7 @@ class MastModel:
     cable_rest_length: float = 0.0
     contacts: list[int] = field(default_factory=list)
     contact_damping: float = 0.0
+    contact_gap_m: float = 0.0
     drags: list[int] = field(default_factory=list)
     drag_coefficient: float = 0.0
     plate_node: int = -1
@@ -92,13 +93,12 @@ def build_mast(design: MastDesign, config: SimulationConfig) -> MastModel:
         return coiled_point(design, j, k * t)[0]
 
     # battens between the hinges of one level
-    revolute = config.batten_joint == "revolute"
     for k in range(1, N):
         for j in range(LONGERONS):
             j1 = (j + 1) % LONGERONS
             chain, _ = add_batten(mbs, pos(j, k), pos(j1, k), (model.hinge_nodes[j][k], frames[j][k]),
                                   (model.hinge_nodes[j1][k], frames[j1][k]), design, config.batten_elements,
-                                  config.node_type, revolute)
+                                  config.node_type, config.batten_joint, config.batten_imperfection)
             model.battens.append(chain)
 
     # bottom plate (ground) and top plate: revolute pairs about the radial axis at each longeron end
@@ -128,11 +128,13 @@ def build_mast(design: MastDesign, config: SimulationConfig) -> MastModel:
 
     # compression-only contact between consecutive hinges of a longeron (the coiled stack)
     kc = config.contact_stiffness_N_per_m
+    # contact closes below h1 (1 + preload): the stowed stack starts slightly compressed, not at the kink
+    model.contact_gap_m = design.coiled_hinge_height_m * (1.0 + config.contact_preload)
     model.contact_damping = 2.0 * restitution_damping_ratio(config.contact_restitution) * math.sqrt(kc * model.node_mass_kg)
     for j in range(LONGERONS):
         for k in range(N):
             a, b = model.hinge_nodes[j][k], model.hinge_nodes[j][k + 1]
-            model.contacts.append(add_contact(mbs, a, b, design.coiled_hinge_height_m, kc, model.contact_damping))
+            model.contacts.append(add_contact(mbs, a, b, model.contact_gap_m, kc, model.contact_damping))
             model.contact_pairs.append((a, b))
 
     # relaxation drag (active only during the stowed hold, see relaxation.py)

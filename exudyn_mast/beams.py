@@ -114,7 +114,7 @@ def add_beam_chain(mbs, positions: list[np.ndarray], frames: list[np.ndarray], l
     chain = BeamChain(nodes=list(nodes), section=section)
     sec = section.exudyn_section()
     for i, L in enumerate(lengths):
-        obj = mbs.AddObject(ii.ObjectBeamGeometricallyExact(nodeNumbers=[nodes[i], nodes[i + 1]], physicsLength=L,
+        obj = mbs.AddObject(ii.ObjectBeamGeometricallyExact(nodeNumbers=[nodes[i], nodes[i + 1]], length=L,
                                                             sectionData=sec))
         chain.elements.append(obj)
         chain.lengths.append(L)

@@ -59,7 +59,7 @@ def energy_state(model: MastModel, drag_active: bool = False) -> EnergyState:
     # contacts: compressed when the axial gap is below h1
     a = np.array([index[p] for p, _ in model.contact_pairs])
     b = np.array([index[q] for _, q in model.contact_pairs])
-    u = P[b, 2] - P[a, 2] - model.design.coiled_hinge_height_m
+    u = P[b, 2] - P[a, 2] - model.contact_gap_m
     v = V[b, 2] - V[a, 2]
     fc = model.config.contact_stiffness_N_per_m * u + model.contact_damping * v
     closed = (u < 0) & (fc < 0)

@@ -23,12 +23,16 @@ def add_hinge_mass(mbs, node: int, design: MastDesign) -> int:
     return mbs.AddObject(ii.ObjectMassPoint(nodeNumber=node, mass=design.hinge_mass_kg))
 
 
+JOINT_AXES = {"revolute": [1, 1, 1, 1, 1, 0], "fixed": [1, 1, 1, 1, 1, 1], "pinned": [1, 1, 1, 0, 0, 0]}
+
+
 def joint_to_node(mbs, marker0: int, frame0: np.ndarray, node: int, node_frame: np.ndarray,
-                  free_rotation_z: bool = True) -> int:
+                  kind: str = "revolute") -> int:
     """Generic joint between ``marker0`` (whose frame is ``frame0``) and a longeron node.
 
-    The joint z axis is the node's radial axis e_r; it is free if ``free_rotation_z`` (a revolute pair),
-    otherwise the joint is fixed. Frames are global rotation matrices at the initial (coiled) state.
+    The joint z axis is the node's radial axis e_r: ``revolute`` leaves the rotation about it free,
+    ``fixed`` constrains all, ``pinned`` (a ball joint) leaves every rotation free. Frames are global
+    rotation matrices at the initial (coiled) state.
     """
     import exudyn.itemInterface as ii
 
@@ -36,6 +40,6 @@ def joint_to_node(mbs, marker0: int, frame0: np.ndarray, node: int, node_frame: 
     joint_global = node_frame @ RADIAL_AXIS_JOINT_FRAME
     return mbs.AddObject(ii.ObjectJointGeneric(
         markerNumbers=[marker0, m1],
-        constrainedAxes=[1, 1, 1, 1, 1, 0 if free_rotation_z else 1],
+        constrainedAxes=JOINT_AXES[kind],
         rotationMarker0=(frame0.T @ joint_global).tolist(),
         rotationMarker1=RADIAL_AXIS_JOINT_FRAME.tolist()))

@@ -51,7 +51,7 @@ class StepMonitor:
         taut = (stretch > 0) & (m.cable_stiffness * stretch + m.cable_damping * rate > 0)
         power = m.cable_damping * float(np.sum(rate[taut] ** 2))
         a, b = self.con
-        u = P[b, 2] - P[a, 2] - m.design.coiled_hinge_height_m
+        u = P[b, 2] - P[a, 2] - m.contact_gap_m
         w = V[b, 2] - V[a, 2]
         closed = (u < 0) & (m.config.contact_stiffness_N_per_m * u + m.contact_damping * w < 0)
         return power + m.contact_damping * float(np.sum(w[closed] ** 2))

@@ -1,9 +1,14 @@
-"""Automatic detection of the deployment phases of paper Figure 20.
+"""Automatic detection of the deployment phases of paper Figure 20 from the coiled-bay count.
 
-Phase A (the transition zone forms) ends at the first sample with at least one fully deployed bay and
-at least one coiled bay, i.e. a complete transition zone between a deployed and a coiled zone. Phase C
-(it disappears) starts at the first sample after which no bay is coiled. Phase B statistics use the
-whole bay periods (t - h1)/v that fit in between, so the periodic fluctuation does not bias the mean.
+The coil feeds the transition zone one bay at a time, so the number of coiled bays n_c(t) steps down
+once per bay period. Phase A (the transition zone forms) ends when n_c has dropped by the number of
+transition segments (paper Section 2.1: about 4), i.e. a full transition zone has left the coil.
+Phase C (it disappears) starts when at most one coiled bay is left (n_c <= 1): the last bay lies on
+the rigid bottom plate, which no transition zone can pass (measured: it stays coiled for several bay
+periods while the slider pulls on). The period per bay is
+measured: the mean interval between the steps of n_c inside phase B. Phase-B statistics use the whole
+periods that fit between the first step after phase A and phase C, so the fluctuation does not bias
+the mean. A bay counts as coiled while its height is within 5 % of the travel per bay above h1.
 """
 
 from __future__ import annotations
@@ -13,18 +18,34 @@ import math
 import numpy as np
 
 
-def detect_phases(time_s: np.ndarray, coiled_bays: np.ndarray, deployed_bays: np.ndarray,
-                  period_s: float) -> tuple[float, float, float] | None:
-    """(phase_a_end, phase_c_start, phase_b_stats_end) in seconds, or None if phase B is not reached."""
-    formed = (deployed_bays >= 1) & (coiled_bays >= 1)
-    if not formed.any():
+def coil_steps(time_s: np.ndarray, coiled_bays: np.ndarray) -> np.ndarray:
+    """Times at which the coiled-bay count decreases (one bay leaves the coil)."""
+    drops = np.nonzero(np.diff(coiled_bays) < 0)[0] + 1
+    return time_s[drops]
+
+
+def detect_phases(time_s: np.ndarray, coiled_bays: np.ndarray, transition_segments: int,
+                  nominal_period_s: float) -> dict | None:
+    """Phase boundaries and the phase-B window; None if phase B was not reached."""
+    time_s, coiled_bays = np.asarray(time_s, float), np.asarray(coiled_bays, float)
+    n0 = coiled_bays[0]
+    formed = coiled_bays <= n0 - transition_segments
+    if not formed.any() or not (coiled_bays[formed] >= 2).any():
         return None
     a_end = float(time_s[np.argmax(formed)])
-    has_coil = np.nonzero(coiled_bays >= 1)[0]
-    c_start = float(time_s[min(has_coil[-1] + 1, len(time_s) - 1)])
-    whole = math.floor((c_start - a_end) / period_s + 1e-9)
-    b_end = a_end + whole * period_s if whole >= 1 else c_start
-    return a_end, c_start, b_end
+    gone = np.nonzero(coiled_bays <= 1)[0]
+    c_start = float(time_s[gone[0]]) if gone.size else float(time_s[-1])
+    steps = coil_steps(time_s, coiled_bays)
+    inside = steps[(steps >= a_end) & (steps <= c_start)]
+    period = float(np.mean(np.diff(inside))) if inside.size >= 2 else nominal_period_s
+    start = float(inside[0]) if inside.size else a_end
+    whole = math.floor((c_start - start) / period + 1e-9)
+    if whole >= 1:
+        b_start, b_end = start, start + whole * period
+    else:  # less than one whole period: use all of phase B
+        b_start, b_end = a_end, c_start
+    return {"phase_a_end_s": a_end, "phase_c_start_s": c_start, "period_per_bay_s": period,
+            "stats_start_s": b_start, "stats_end_s": b_end, "whole_periods": int(max(whole, 0))}
 
 
 def window_stats(time_s: np.ndarray, values: np.ndarray, start: float, end: float) -> tuple[float, float, float]:

@@ -14,6 +14,15 @@ SIMULATION_PRESETS = PRESETS + ("smoke",)
 SMOKE_BAYS = 6
 
 
+def smoke_config_overrides() -> dict:
+    """SimulationConfig changes that make ``--preset smoke`` CI-sized (reach phase B in < 60 s wall).
+
+    A faster slider (0.15 m/s: 0.6 s per bay) and a coarser mesh (2 elements per bay) than the SSS-1 run;
+    the smoke run checks the machinery (phases, energy balance, files), not the SSS-1 numbers.
+    """
+    return {"speed_m_per_s": 0.15, "elements_per_bay": 2, "relax_time_s": 0.2, "relax_free_time_s": 0.05}
+
+
 def load_simulation_preset(name: str) -> MastDesign:
     """A paper preset, or ``smoke``."""
     if name == "smoke":

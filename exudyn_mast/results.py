@@ -85,13 +85,15 @@ class SimulationResult:
         return np.asarray(self.monitor.plate)
 
     @property
-    def period_per_bay_s(self) -> float:
+    def nominal_period_s(self) -> float:
+        """(t - h1)/v: the bay period if every bay deployed fully (local coil mode)."""
         return self.design.travel_per_bay_m / self.config.speed_m_per_s
 
     @cached_property
-    def phases(self) -> tuple[float, float, float] | None:
+    def phases(self) -> dict | None:
         s = self.series
-        return detect_phases(s.array("time_s"), s.array("coiled_bays"), s.array("deployed_bays"), self.period_per_bay_s)
+        return detect_phases(s.array("time_s"), s.array("coiled_bays"), self.design.transition_segments,
+                             self.nominal_period_s)
 
     def _lanyard_work_until(self, t: float) -> float:
         ts, f, z = self.step_time_s, self.step_tension_N, self.step_plate_m
@@ -123,18 +125,29 @@ class SimulationResult:
         out: dict[str, Any] = {"bays": self.design.number_of_bays, "speed_m_per_s": self.config.speed_m_per_s}
         if ph is None:
             out.update(phase_a_end_s=None, phase_c_start_s=None, phase_b_min_N=None, phase_b_max_N=None,
-                       phase_b_mean_N=None)
+                       phase_b_mean_N=None, period_per_bay_s=None)
             balance = self.energy_balance(float(t[0]), float(t[-1]))
         else:
-            a, c, b_end = ph
-            lo, hi, mean = window_stats(self.step_time_s, self.step_tension_N, a, b_end)
-            out.update(phase_a_end_s=a, phase_c_start_s=c, phase_b_min_N=lo, phase_b_max_N=hi, phase_b_mean_N=mean)
-            balance = self.energy_balance(a, b_end)
-        out["period_per_bay_s"] = self.period_per_bay_s
+            lo, hi, mean = window_stats(self.step_time_s, self.step_tension_N, ph["stats_start_s"], ph["stats_end_s"])
+            out.update(phase_a_end_s=ph["phase_a_end_s"], phase_c_start_s=ph["phase_c_start_s"], phase_b_min_N=lo,
+                       phase_b_max_N=hi, phase_b_mean_N=mean, period_per_bay_s=ph["period_per_bay_s"])
+            balance = self.energy_balance(ph["stats_start_s"], ph["stats_end_s"])
         out["energy_balance"] = balance
         out["energy_balance_whole_run"] = self.energy_balance(float(t[0]), float(t[-1]))
         out["energy_bound_N"] = self.design.energy_bound_N
-        out["phase_b_stats_end_s"] = None if ph is None else ph[2]
+        out["nominal_period_per_bay_s"] = self.nominal_period_s
+        out["phase_b_window_s"] = None if ph is None else [ph["stats_start_s"], ph["stats_end_s"]]
+        out["phase_b_whole_periods"] = None if ph is None else ph["whole_periods"]
+        if ph is not None:
+            bal = balance
+            travel = float(np.interp(ph["stats_end_s"], self.step_time_s, self.step_plate_m)
+                           - np.interp(ph["stats_start_s"], self.step_time_s, self.step_plate_m))
+            out["phase_b_travel_m"] = travel
+            out["phase_b_released_per_travel_N"] = bal["strain_energy_released_J"] / travel if travel else None
+        deployed = self.series.array("deployed_bays")
+        out["fully_deployed_bays_at_phase_c"] = None if ph is None else int(
+            deployed[int(np.argmin(abs(t - ph["phase_c_start_s"])))])
+        out["top_hinge_angle_phase_b_deg"] = self._top_hinge_angle(ph)
         out["simulated_time_s"] = float(t[-1])
         out["steps"] = int(len(self.step_time_s))
         out["failure"] = self.failure
@@ -145,6 +158,14 @@ class SimulationResult:
         out.update(self.extra)
         return out
 
+    def _top_hinge_angle(self, ph) -> float | None:
+        """Mean helical angle at the top-plate hinge of longeron 0 in phase B (0 deg if fully deployed)."""
+        if ph is None:
+            return None
+        t = self.series.array("time_s")
+        sel = np.nonzero((t >= ph["stats_start_s"]) & (t <= ph["stats_end_s"]))[0]
+        return float(np.mean([self.series.node_angles[i][-1] for i in sel])) if sel.size else None
+
     # --- transition-zone profile (paper Figure 18) -----------------------------------------------
     def transition_profile(self) -> tuple[np.ndarray, np.ndarray]:
         """Helical angle against arc length over the transition zone, averaged over phase-B samples."""
@@ -153,7 +174,7 @@ class SimulationResult:
             return np.array([]), np.array([])
         ne, segs, pitch = self.config.elements_per_bay, self.design.transition_segments, self.design.batten_pitch_m
         t = self.series.array("time_s")
-        picks = np.nonzero((t >= ph[0]) & (t <= ph[2]))[0]
+        picks = np.nonzero((t >= ph["stats_start_s"]) & (t <= ph["stats_end_s"]))[0]
         picks = picks[np.linspace(0, len(picks) - 1, min(len(picks), self.config.profile_samples)).astype(int)]
         profiles = []
         for i in picks:

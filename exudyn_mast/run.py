@@ -7,6 +7,7 @@ so a solver failure keeps everything computed up to the time it reached.
 
 from __future__ import annotations
 
+import sys
 import time
 import warnings
 
@@ -20,6 +21,7 @@ from exudyn_mast.energy import energy_state
 from exudyn_mast.monitor import StepMonitor
 from exudyn_mast.relaxation import relax
 from exudyn_mast.results import SimulationResult, Series
+from exudyn_mast.rotations import rotation_coordinate_indices, wrap_rotation_vectors
 from exudyn_mast.sampling import bay_heights_m, classify_bays, node_angles_deg, transition_hinges
 from exudyn_mast.solver_settings import dynamic_settings
 from exudyn_mast.top_plate import start_slider
@@ -59,7 +61,15 @@ def simulate(design: MastDesign, config: SimulationConfig | None = None, command
     wall0 = time.time()
     warnings.filterwarnings("ignore", category=DeprecationWarning, module="exudyn")
     model = build_mast(design, config)
-    t0 = relax(model)
+    lie = [n for n in range(model.mbs.systemData.NumberOfNodes())
+           if model.mbs.GetNode(n)["nodeType"] == "RigidBodyRotVecLG"]
+    rot_idx, rot_ref = rotation_coordinate_indices(model.mbs, lie)
+
+    def wrap() -> None:
+        if len(lie):
+            wrap_rotation_vectors(model.mbs, rot_idx, rot_ref)
+
+    t0 = relax(model, wrap)
     monitor = StepMonitor(model)
     model.mbs.SetPreStepUserFunction(monitor)
     start_slider(model.mbs, model.slider, t0, config.speed_m_per_s, config.ramp_time_s)
@@ -70,7 +80,13 @@ def simulate(design: MastDesign, config: SimulationConfig | None = None, command
     bar = _progress(config, duration)
     failure, t, dt = None, t0, config.output_period_s
     n_chunks = int(round(duration / dt))
+    tail = config.phase_c_duration_s if config.phase_c_duration_s is not None else 0.5 * design.travel_per_bay_m / config.speed_m_per_s
+    stop_at = None
     for i in range(n_chunks):
+        if stop_at is None and series.cols["coiled_bays"][-1] <= 1:
+            stop_at = t + tail  # phase C: the coil is used up (see phases.py)
+        if stop_at is not None and t >= stop_at - 1e-9:
+            break
         t_next = t0 + (i + 1) * dt
         try:
             ok = model.mbs.SolveDynamic(dynamic_settings(config, t, t_next), updateInitialValues=True)
@@ -83,6 +99,7 @@ def simulate(design: MastDesign, config: SimulationConfig | None = None, command
             failure = f"solver failed at t = {reached:.4f} s after the slider start (of {duration:.3f} s): {cause}"
             break
         t = t_next
+        wrap()
         _sample(model, series, t, t0, monitor)
         if bar is not None:
             bar.update(dt)
@@ -102,5 +119,5 @@ def _progress(config: SimulationConfig, duration: float):
         return None
     from tqdm import tqdm
 
-    return tqdm(total=round(duration, 6), unit="s", desc="simulated",
+    return tqdm(total=round(duration, 6), unit="s", desc="simulated", mininterval=2.0, file=sys.stderr,
                 bar_format="{desc} {n:.2f}/{total:.2f} s |{bar}| wall {elapsed} < left {remaining}")

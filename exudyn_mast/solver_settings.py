@@ -5,7 +5,7 @@ from __future__ import annotations
 from exudyn_mast.config import SimulationConfig
 
 
-def dynamic_settings(config: SimulationConfig, start_s: float, end_s: float):
+def dynamic_settings(config: SimulationConfig, start_s: float, end_s: float, spectral_radius: float | None = None):
     import exudyn as exu
 
     s = exu.SimulationSettings()
@@ -15,7 +15,7 @@ def dynamic_settings(config: SimulationConfig, start_s: float, end_s: float):
     ti.initialStepSize = config.step_s
     ti.minimumStepSize = config.min_step_s
     ti.adaptiveStep = True
-    ti.generalizedAlpha.spectralRadius = config.spectral_radius
+    ti.generalizedAlpha.spectralRadius = config.spectral_radius if spectral_radius is None else spectral_radius
     ti.newton.useModifiedNewton = not config.full_newton
     ti.newton.modifiedNewtonJacUpdatePerStep = True  # plain modified Newton diverged from the coil
     ti.newton.relativeTolerance = config.newton_relative_tolerance

@@ -34,6 +34,7 @@ def register(subparsers, name: str) -> None:
     p.add_argument("--out", metavar="DIR", help="write summary.json, timeseries.csv, transition_profile.csv here")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--progress", action="store_true", help="progress bar even if stderr is not a terminal")
     p.set_defaults(run=run)
 
 
@@ -53,7 +54,9 @@ def config_from_args(args: argparse.Namespace):
     from exudyn_mast.cli.common import split_assignment
     from exudyn_mast.config import SimulationConfig, parse_config_value
 
-    changes = {}
+    from exudyn_mast.presets import smoke_config_overrides
+
+    changes = dict(smoke_config_overrides()) if args.preset == "smoke" and not args.design else {}
     for item in args.config_fields:
         name, text = split_assignment(item, "--config")
         changes[name] = parse_config_value(name, text)
@@ -62,7 +65,7 @@ def config_from_args(args: argparse.Namespace):
         value = getattr(args, flag)
         if value is not None:
             changes[name] = value
-    changes.setdefault("progress", not args.no_progress and sys.stderr.isatty())
+    changes.setdefault("progress", not args.no_progress and (args.progress or sys.stderr.isatty()))
     if "step_s" in changes and "output_period_s" not in changes:
         changes["output_period_s"] = max(SimulationConfig().output_period_s, changes["step_s"])
     try:

@@ -1,0 +1,67 @@
+"""The smoke deployment (``--preset smoke``): phases found, tension positive, energy balance closed.
+
+One run is shared by the tests of this module (about a minute on one core).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import pytest
+
+pytest.importorskip("exudyn")
+
+from exudyn_mast import SimulationConfig, simulate  # noqa: E402
+from exudyn_mast.presets import load_simulation_preset, smoke_config_overrides  # noqa: E402
+
+#: tolerance of the energy balance: |released - dissipated - kinetic - lanyard work| / released.
+#: What is left is the integrator's own (generalized-alpha) dissipation and the sampling error.
+ENERGY_TOLERANCE = 0.02
+
+
+@pytest.fixture(scope="module")
+def smoke():
+    design = load_simulation_preset("smoke")
+    return simulate(design, SimulationConfig(**smoke_config_overrides()))
+
+
+def test_smoke_reaches_phase_b_without_failure(smoke):
+    s = smoke.summary
+    assert s["failure"] is None
+    assert s["phase_a_end_s"] is not None and s["phase_c_start_s"] > s["phase_a_end_s"]
+
+
+def test_phase_b_tension_is_positive_and_below_the_energy_bound(smoke):
+    s = smoke.summary
+    assert s["phase_b_min_N"] > 0.0
+    assert s["phase_b_min_N"] <= s["phase_b_mean_N"] <= s["phase_b_max_N"]
+    # mean lanyard force of an honest model cannot exceed released strain energy per unit travel
+    assert s["phase_b_mean_N"] <= s["phase_b_released_per_travel_N"] * (1 + ENERGY_TOLERANCE)
+
+
+def test_energy_balance_closes(smoke):
+    for key in ("energy_balance", "energy_balance_whole_run"):
+        bal = smoke.summary[key]
+        assert bal["strain_energy_released_J"] > 0
+        assert abs(bal["relative_residual"]) < ENERGY_TOLERANCE, bal
+
+
+def test_results_folder_has_the_contract_columns(smoke, tmp_path):
+    smoke.write(tmp_path)
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    for key in ("bays", "speed_m_per_s", "phase_a_end_s", "phase_c_start_s", "phase_b_min_N", "phase_b_max_N",
+                "phase_b_mean_N", "period_per_bay_s", "energy_balance", "provenance", "design", "config"):
+        assert key in summary
+    assert set(summary["energy_balance"]) >= {"lanyard_work_J", "strain_energy_released_J", "dissipated_J",
+                                               "kinetic_J", "residual_J", "relative_residual"}
+    with open(tmp_path / "timeseries.csv") as fh:
+        head = next(csv.reader(fh))
+    assert head == ["time_s", "lanyard_tension_N", "top_plate_position_m", "deployed_length_m",
+                    "theta_hinge_1_deg", "theta_hinge_2_deg", "theta_hinge_3_deg", "theta_hinge_4_deg",
+                    "theta_hinge_5_deg", "strain_energy_J", "kinetic_energy_J", "dissipated_energy_J"]
+    with open(tmp_path / "transition_profile.csv") as fh:
+        rows = list(csv.reader(fh))
+    assert rows[0] == ["arc_length_m", "helical_angle_deg"] and len(rows) > 2
+    # s = 0 at the coiled end: the helical angle starts near theta_coil
+    assert float(rows[1][1]) > 80.0
