@@ -101,7 +101,10 @@ def profile_figure(solution, sim: SimulationResults | None, design: MastDesign) 
     grid = np.linspace(0.0, design.transition_segments * design.batten_pitch_m, 200)
     ax.plot(grid, eq6_assumption_deg(design, grid), color="red", ls=":", lw=1.2,
             label="Eq. (6) initial assumption (linear)", gid="eq6_assumption")
-    if sim is not None:
+    if sim is not None and not sim.has_profile:
+        ax.text(0.02, 0.04, "the simulation wrote no transition-zone profile (transition_profile.csv has no rows)",
+                transform=ax.transAxes, fontsize=8, color="tab:blue", gid="simulation_profile_missing")
+    elif sim is not None:
         order = np.argsort(sim.profile_arc_length_m, kind="stable")
         ax.plot(sim.profile_arc_length_m[order], sim.profile_helical_angle_deg[order], ".-", color="tab:blue",
                 lw=0.8, ms=3, label="this project: Exudyn simulation, phase B", gid="simulation_profile")

@@ -134,6 +134,9 @@ def markdown(table: Table2, prov: Provenance, extra: dict[str, Any]) -> str:
     lines += [f"- {c['row']}: {shown(c['percent'])} (printed in the paper as {c['paper_shown']:+.1f} %)"
               for c in extra["paper_check"]]
     lines += ["", "## Figures", ""] + [f"- `{name}`: {what}" for name, what in extra["figures"].items()]
+    if not extra["simulation_has_profile"]:
+        lines.append("- The simulation's `transition_profile.csv` has no rows: `profile.png` shows the analytic "
+                     "profile only.")
     lines += ["", "## Versions", "", ", ".join(f"{k} {v}" for k, v in prov.versions.items()), ""]
     return "\n".join(lines)
 
@@ -203,6 +206,7 @@ def paper_check(paper: PaperTable2) -> list[dict[str, Any]]:
 
 def simulation_extra(sim: SimulationResults) -> dict[str, Any]:
     return {"tension_file": sim.tension_file, "phase_b_mean_N": sim.phase_b_mean_N,
+            "simulation_has_profile": sim.has_profile,
             "phase_b_mean_from_history_N": sim.phase_b_mean_from_history_N(),
             "simulation_summary": sim.summary, "simulation_files": list(sim.files)}
 

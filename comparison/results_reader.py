@@ -78,6 +78,11 @@ class SimulationResults:
         return float(self.summary["phase_b_mean_N"])
 
     @property
+    def has_profile(self) -> bool:
+        """False when the simulation wrote transition_profile.csv without rows (no profile in phase B)."""
+        return self.profile_arc_length_m.size > 0
+
+    @property
     def files(self) -> tuple[str, ...]:
         return (SUMMARY_FILE, self.tension_file, PROFILE_FILE)
 
@@ -166,8 +171,8 @@ def _design(path: Path, s: dict[str, Any]) -> MastDesign:
 
 
 # --- CSV files --------------------------------------------------------------------------------
-def _read_columns(path: Path, columns: tuple[str, ...]) -> dict[str, np.ndarray]:
-    """The named numeric columns of a CSV file with a header row; at least two finite rows."""
+def _read_columns(path: Path, columns: tuple[str, ...], min_rows: int = 2) -> dict[str, np.ndarray]:
+    """The named numeric columns of a CSV file with a header row; at least ``min_rows`` finite rows."""
     try:
         with path.open(newline="", encoding="utf-8") as handle:
             rows = list(csv.reader(handle))
@@ -181,9 +186,11 @@ def _read_columns(path: Path, columns: tuple[str, ...]) -> dict[str, np.ndarray]
         _fail(path, f"column(s) {', '.join(missing)} missing: allowed a header with {', '.join(columns)}")
     index = [header.index(c) for c in columns]
     body = [r for r in rows[1:] if any(cell.strip() for cell in r)]
-    if len(body) < 2:
-        _fail(path, f"has {len(body)} data row(s): allowed at least 2")
+    if len(body) < min_rows:
+        _fail(path, f"has {len(body)} data row(s): allowed at least {min_rows}")
     out = np.empty((len(body), len(columns)))
+    if not body:
+        return {c: out[:, j] for j, c in enumerate(columns)}
     for i, row in enumerate(body, start=2):
         for j, k in enumerate(index):
             try:
@@ -238,7 +245,7 @@ def read_results(folder: str | Path) -> SimulationResults:
     profile_path = folder / PROFILE_FILE
     if not profile_path.is_file():
         _fail(profile_path, f"file is missing: allowed columns {', '.join(PROFILE_COLUMNS)}")
-    profile = _read_columns(profile_path, PROFILE_COLUMNS)
+    profile = _read_columns(profile_path, PROFILE_COLUMNS, min_rows=0)  # header only: no profile sampled
     low, high = _envelope(folder / tension_file)
     return SimulationResults(folder=folder, summary=summary, design=design, tension_file=tension_file,
                              time_s=t, lanyard_tension_N=f, profile_arc_length_m=profile["arc_length_m"],

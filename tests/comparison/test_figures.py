@@ -130,3 +130,10 @@ def test_profile_figure_has_analytic_and_simulation_profiles_and_eq6(tmp_path, s
     theta_mid = float(np.degrees(solution.helical_angle_rad[len(solution.arc_length_m) // 2]))
     red = pixel(image, ax, s_mid, theta_mid)
     assert red[0] > red[2] + 0.3  # the analytic profile is drawn (tab:red) where its data are
+
+
+def test_profile_figure_says_so_when_the_simulation_has_no_profile(synthetic_results, solution, design):
+    (synthetic_results / "transition_profile.csv").write_text("arc_length_m,helical_angle_deg\n")
+    got = artists(figures.profile_figure(solution, read_results(synthetic_results), design))
+    assert "simulation_profile" not in got and "no transition-zone profile" in got["simulation_profile_missing"].get_text()
+    assert "analytic_profile" in got

@@ -98,6 +98,7 @@ MALFORMED = {
     "no sample in phase B": (_write("timeseries.csv", "time_s,lanyard_tension_N\n0,1\n1,2\n"), "phase B"),
     "no profile": (_delete("transition_profile.csv"), "transition_profile.csv"),
     "profile empty": (_write("transition_profile.csv", ""), "empty"),
+    "profile header wrong": (_write("transition_profile.csv", "s,theta\n"), "arc_length_m"),
     "profile inf": (_write("transition_profile.csv", "arc_length_m,helical_angle_deg\n0,inf\n1,2\n"), "helical_angle_deg"),
 }
 
@@ -134,3 +135,10 @@ def test_the_committed_run_is_looked_up_beside_the_package_first(synthetic_resul
     shutil.copytree(synthetic_results, tmp_path / "copy")
     monkeypatch.setattr(results_reader, "COMMITTED_RUN", tmp_path / "copy")  # absolute: found as is
     assert read_committed_run().folder == tmp_path / "copy"
+
+
+def test_a_profile_file_with_a_header_and_no_rows_means_no_profile(synthetic_results):
+    """SimulationResult.write leaves only the header when no phase-B profile could be sampled."""
+    (synthetic_results / "transition_profile.csv").write_text("arc_length_m,helical_angle_deg\n")
+    sim = read_results(synthetic_results)
+    assert not sim.has_profile and sim.profile_arc_length_m.shape == (0,)
