@@ -44,9 +44,8 @@ def _shade_phases(ax, sim: SimulationResults) -> None:
                        gid=f"phase_{phase}")
 
 
-def force_figure(sim: SimulationResults, table: Table2, paper: PaperTable2, energy_bound_N: float) -> Figure:
-    """Lanyard tension against time (like Figure 20) with numerical lines, paper bands and energy bound."""
-    fig, ax = _new_figure(9.0, 6.5)
+def _draw_force(ax, sim: SimulationResults, table: Table2, paper: PaperTable2, energy_bound_N: float) -> None:
+    """Every artist of the force figure on one axes (the full run and the phase-B zoom share them)."""
     _shade_phases(ax, sim)
     a, c = sim.phase_a_end_s, sim.phase_c_start_s
     for row_id, colour in BAND_COLOURS.items():
@@ -69,14 +68,34 @@ def force_figure(sim: SimulationResults, table: Table2, paper: PaperTable2, ener
                    label=f"this project: {row.method.lower()} F_L = {row.mean_N:.3f} N", gid=row.id)
     ax.axhline(energy_bound_N, color="tab:green", lw=1.5, ls="--", zorder=4,
                label=f"energy bound (strain energy per bay / (t - h1)) {energy_bound_N:.2f} N", gid="energy_bound")
-    ax.set_xlabel("time (s)")
     ax.set_ylabel("lanyard tension F_L (N)")
-    ax.set_title("Axial deployment force during deployment (like paper Figure 20)")
-    ax.set_xlim(float(sim.time_s[0]), float(sim.time_s[-1]))
-    ax.set_ylim(bottom=min(0.0, float(sim.lanyard_tension_N.min())), top=1.08 * max(
-        energy_bound_N, paper.row("paper_test").range_max_N or 0.0, float(sim.lanyard_tension_N.max())))
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), fontsize=7, ncol=2, framealpha=0.9)
     ax.grid(alpha=0.3)
+
+
+def force_figure(sim: SimulationResults, table: Table2, paper: PaperTable2, energy_bound_N: float) -> Figure:
+    """Lanyard tension against time (like Figure 20) with numerical lines, paper bands and energy bound.
+
+    ``fig.axes[0]`` is the whole run; ``fig.axes[1]`` zooms on phase B around the paper's ranges, the
+    numerical values and the energy bound (the simulation's extremes are in the table).
+    """
+    fig = Figure(figsize=(9.0, 9.0), dpi=DPI, layout="constrained")
+    FigureCanvasAgg(fig)
+    ax, zoom = fig.subplots(2, 1, height_ratios=[3, 2])
+    for axes in (ax, zoom):
+        _draw_force(axes, sim, table, paper, energy_bound_N)
+    f = sim.lanyard_tension_N
+    ax.set_xlim(float(sim.time_s[0]), float(sim.time_s[-1]))
+    ax.set_ylim(bottom=min(0.0, float(f.min())),
+                top=1.08 * max(energy_bound_N, paper.row("paper_test").range_max_N or 0.0, float(f.max())))
+    ax.set_title("Axial deployment force during deployment (like paper Figure 20)")
+    levels = [r.mean_N for r in table.rows] + [energy_bound_N] + [
+        v for r in table.rows if r.origin == "paper" for v in (r.range_min_N, r.range_max_N) if v is not None]
+    span = max(levels) - min(levels)
+    zoom.set_xlim(sim.phase_a_end_s, sim.phase_c_start_s)
+    zoom.set_ylim(min(levels) - 0.15 * span, max(levels) + 0.15 * span)
+    zoom.set_title("phase B, zoomed on the compared values", fontsize=9)
+    zoom.set_xlabel("time (s)")
+    zoom.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=7, ncol=2, framealpha=0.9)
     return fig
 
 

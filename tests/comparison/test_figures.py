@@ -36,8 +36,8 @@ def sim(synthetic_results):
     return read_results(synthetic_results)
 
 
-def artists(fig) -> dict:
-    ax = fig.axes[0]
+def artists(fig, index: int = 0) -> dict:
+    ax = fig.axes[index]
     return {a.get_gid(): a for a in ax.get_children() if a.get_gid()}
 
 
@@ -74,6 +74,11 @@ def test_force_figure_has_the_tension_numerical_lines_bands_phases_and_energy_bo
         assert (patch.get_x(), patch.get_x() + patch.get_width()) == pytest.approx((a, b))
     labels = fig.axes[0].get_legend_handles_labels()[1]
     assert any("energy bound" in lab for lab in labels) and any("paper test" in lab for lab in labels)
+    zoom = fig.axes[1]  # phase B zoom: same artists, x on phase B, y covering every compared value
+    assert zoom.get_xlim() == pytest.approx((sim.phase_a_end_s, sim.phase_c_start_s))
+    lo, hi = zoom.get_ylim()
+    assert lo < 9.592 and hi > design.energy_bound_N and lo < sim.phase_b_mean_N < hi
+    assert {"paper_test_band", "energy_bound", "simulation_tension"} <= set(artists(fig, 1))
 
 
 def test_a_downsampled_history_draws_its_min_max_envelope(tmp_path, solution, design):
