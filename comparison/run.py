@@ -135,6 +135,10 @@ def table2_report(out_dir: str | Path, command: str, sim_results: str | Path | N
                   sim_settings: dict[str, str] | None = None) -> Table2Report:
     """Build Table 2 and write the report files and figures into ``out_dir``."""
     out = Path(out_dir)
+    from analytic import SolverOptions
+
+    for text in option_sets or []:  # bad --option text fails before a (slow) --simulate run
+        SolverOptions.from_strings(dict(text))
     choice = choose_simulation(sim_results, simulate, out, sim_settings, command)
     sim, design, paper = choice.results, choice.results.design, load_paper_table2()
     runs = solve_numerical(design, list(option_sets or []))
@@ -162,4 +166,5 @@ def table2_report(out_dir: str | Path, command: str, sim_results: str | Path | N
     }
     paths = write_report(out, table, prov, extra)
     paths.update({name: out / name for name in FIGURE_FILES})
-    return Table2Report(table=table, provenance=prov, paths=paths, simulation=sim, solutions=[r.solution for r in runs if r.solution is not None])
+    return Table2Report(table=table, provenance=prov, paths=paths, simulation=sim,
+                        solutions=[r.solution for r in runs if r.solution is not None])

@@ -209,3 +209,14 @@ def test_sim_set_is_parsed_to_the_config_field_types_and_refused_without_simulat
         _config_value(Config, "elements_per_bay", "many")
     assert run_cli("--sim-results", str(sim_folder), "--sim-set", "duration_s=1", "--out", str(tmp_path)) == 2
     assert "--sim-set" in one_line_error(capsys)
+
+
+def test_bad_option_fails_before_the_simulation_runs(tmp_path, monkeypatch, capsys):
+    import exudyn_mast
+
+    def simulate(design, config, command=""):
+        raise AssertionError("simulate must not run when an --option is invalid")
+
+    monkeypatch.setattr(exudyn_mast, "simulate", simulate, raising=False)
+    assert run_cli("--simulate", "smoke", "--option", "diagonal=rope", "--out", str(tmp_path)) == 2
+    assert "diagonal" in one_line_error(capsys)
