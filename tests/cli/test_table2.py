@@ -220,3 +220,22 @@ def test_bad_option_fails_before_the_simulation_runs(tmp_path, monkeypatch, caps
     monkeypatch.setattr(exudyn_mast, "simulate", simulate, raising=False)
     assert run_cli("--simulate", "smoke", "--option", "diagonal=rope", "--out", str(tmp_path)) == 2
     assert "diagonal" in one_line_error(capsys)
+
+
+def test_a_failed_simulation_keeps_its_partial_run_and_is_one_line(tmp_path, monkeypatch, capsys):
+    import exudyn_mast
+
+    class Partial:
+        def write(self, out_dir):
+            write_synthetic_results(Path(out_dir))
+
+    def simulate(design, config, command=""):
+        err = analytic.SolverError("solver failed at t = 3.2 s after the slider start")
+        err.result = Partial()
+        raise err
+
+    monkeypatch.setattr(exudyn_mast, "simulate", simulate, raising=False)
+    assert run_cli("--simulate", "smoke", "--out", str(tmp_path / "out")) == 2
+    err = one_line_error(capsys)
+    assert "solver failed at t = 3.2 s" in err and "partial run written" in err
+    assert (tmp_path / "out" / "simulation_smoke" / "summary.json").is_file()
