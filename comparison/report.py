@@ -87,6 +87,13 @@ def _error_text(table: Table2, row_id: str, ref_id: str) -> str:
     return f"{shown(cell.percent)} {'✓' if cell.within_criterion else '✗'}"
 
 
+def _bound_line(label: str, mean_N: float, bound_N: float) -> str:
+    text = f"- {label}: {mean_N:.3f} N, {100.0 * mean_N / bound_N:.1f} % of the bound"
+    if mean_N > bound_N:
+        return text + f", ABOVE it by {mean_N - bound_N:.3f} N: more than the released strain energy can supply"
+    return text + f" ({bound_N - mean_N:.3f} N below it)"
+
+
 def headline(table: Table2) -> str:
     """One sentence: this project's default F_L and simulation mean against the paper's numerical value."""
     paper, ours = table.row("paper_numerical"), table.row("project_numerical")
@@ -124,8 +131,7 @@ def markdown(table: Table2, prov: Provenance, extra: dict[str, Any]) -> str:
               f"- Energy bound on the mean lanyard force: {eb['bound_N']:.3f} N = strain energy released per "
               f"bay {eb['strain_energy_per_bay_J']:.5g} J / travel per bay (t - h1) {eb['travel_per_bay_m']:.5g} m "
               "(`MastDesign.energy_bound_N`).",
-              *[f"- {row.label}: {row.mean_N:.3f} N, {100.0 * row.mean_N / eb['bound_N']:.1f} % of the bound "
-                f"({eb['bound_N'] - row.mean_N:+.3f} N margin)" for row in table.rows if row.origin != "paper"],
+              *[_bound_line(row.label, row.mean_N, eb["bound_N"]) for row in table.rows if row.origin != "paper"],
               f"- Simulation energy balance (summary.json `energy_balance`): " +
               ", ".join(f"{k} = {_g(v)}" for k, v in eb["simulation"].items()) + ".",
               f"- Simulation phase-B mean recomputed from `{extra['tension_file']}`: "
