@@ -114,7 +114,7 @@ def build_mast(design: MastDesign, config: SimulationConfig) -> MastModel:
     model.slider = add_slider(mbs, mg, model.plate_body)
 
     # diagonals: two crossed cables per face per bay
-    L0 = cable_rest_length_m(design)
+    L0 = cable_rest_length_m(design) * (1.0 + config.diagonal_slack)
     k_c = cable_stiffness_N_per_m(design, L0)
     model.cable_rest_length, model.cable_stiffness = L0, k_c
     model.cable_damping = 2.0 * config.cable_damping_ratio * math.sqrt(k_c * model.node_mass_kg)

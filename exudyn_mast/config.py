@@ -25,7 +25,7 @@ class SimulationConfig:
     # --- drive (paper Section 3.1: slider at constant speed) ------------------------------------
     speed_m_per_s: float = _p(0.030, "slider (top plate) speed, paper Section 3.1: 30 mm/s")
     ramp_time_s: float = _p(0.2, "slider speed ramps up smoothly over this time")
-    duration_s: float | None = _p(None, "simulated time after the slider starts; None: until fully deployed")
+    duration_s: float | None = _p(None, "simulated time after the slider starts; None: 99 % of the full travel N (t - h1)")
     phase_c_duration_s: float | None = _p(None, "run on this long after phase C starts (<= 1 coiled bay); None: half a bay period (t-h1)/v")
     # --- mesh -------------------------------------------------------------------------------------
     elements_per_bay: int = _p(4, "geometrically exact beam elements per longeron bay")
@@ -37,6 +37,7 @@ class SimulationConfig:
     contact_stiffness_N_per_m: float = _p(1.0e5, "axial penalty stiffness of one hinge-on-hinge contact")
     contact_restitution: float = _p(0.7, "coefficient of restitution of an aluminium hinge impact")
     # --- diagonals (tension-only cables) ----------------------------------------------------------
+    diagonal_slack: float = _p(0.0, "extra rest length of the diagonals as a fraction (sensitivity study; 0: taut when deployed)")
     cable_damping_ratio: float = _p(0.01, "diagonal cable damping ratio (fibre loss factor / 2)")
     # --- stowed start: damped relaxation, left out of the series ----------------------------------
     relax_time_s: float = _p(0.6, "duration of the damped hold before the slider moves")
@@ -73,7 +74,7 @@ def _fail(name: str, value: Any, allowed: str) -> None:
 
 _POSITIVE = ("speed_m_per_s", "ramp_time_s", "contact_stiffness_N_per_m", "step_s", "min_step_s",
              "output_period_s", "newton_relative_tolerance")
-_NONNEG = ("batten_imperfection", "cable_damping_ratio", "relax_time_s", "relax_free_time_s", "relax_damping_ratio")
+_NONNEG = ("diagonal_slack", "batten_imperfection", "cable_damping_ratio", "relax_time_s", "relax_free_time_s", "relax_damping_ratio")
 
 
 def _validate(c: SimulationConfig) -> None:

@@ -41,3 +41,30 @@ def helical_angle_rad(tangent: np.ndarray) -> float:
     """Helical angle theta: angle between the longeron tangent and the mast axis (paper Figure 4)."""
     t = np.asarray(tangent, dtype=float)
     return math.acos(max(-1.0, min(1.0, abs(t[2]) / float(np.linalg.norm(t)))))
+
+
+def uniform_bay_diagonal_length(design: MastDesign, theta_rad: float, sense: int = +1) -> float:
+    """Length of a face diagonal of a bay whose longerons are helices of constant helical angle theta.
+
+    The bay rises t cos(theta) and turns by alpha = t sin(theta)/R (Eq. (1)); the diagonal spans the
+    face angle 120 deg + sense * alpha (sense +1: the one that lengthens as the bay turns, Eq. (10)).
+    """
+    t, R = design.batten_pitch_m, design.coil_radius_m
+    alpha = t * math.sin(theta_rad) / R
+    return math.hypot(t * math.cos(theta_rad), 2.0 * R * math.sin(math.pi / 3.0 + sense * alpha / 2.0))
+
+
+def diagonal_lock_angle_rad(design: MastDesign, rest_length_m: float | None = None) -> float | None:
+    """Helical angle at which a uniformly twisted bay, unwinding from the coil, makes its lengthening
+    diagonal taut (length = rest length); None if it never does before theta = 0.
+
+    Between this angle and 0 the uniform-helix path would stretch that diagonal (by up to ~5 % for SSS-1),
+    so a bay that keeps its longerons on the cylinder stops here unless the battens shorten the face.
+    """
+    L0 = deployed_diagonal_length(design) if rest_length_m is None else rest_length_m
+    th = np.linspace(design.theta_coil_rad, 0.0, 20001)
+    L = np.array([uniform_bay_diagonal_length(design, x) for x in th])
+    over = np.nonzero(L > L0 * (1.0 + 1e-9))[0]
+    if over.size == 0 or th[over[0]] < 1e-3:
+        return None
+    return float(th[over[0] - 1]) if over[0] > 0 else float(th[0])

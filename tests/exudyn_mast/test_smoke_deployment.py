@@ -65,3 +65,14 @@ def test_results_folder_has_the_contract_columns(smoke, tmp_path):
     assert rows[0] == ["arc_length_m", "helical_angle_deg"] and len(rows) > 2
     # s = 0 at the coiled end: the helical angle starts near theta_coil
     assert float(rows[1][1]) > 80.0
+
+
+def test_deployed_bays_stop_where_the_diagonals_go_taut(smoke):
+    """The bays leaving the transition zone keep the helical angle at which their lengthening diagonal
+    becomes taut on the uniform-helix path (geometry.diagonal_lock_angle_rad, 52.1 deg for SSS-1)."""
+    import math
+
+    from exudyn_mast.geometry import diagonal_lock_angle_rad
+
+    lock = math.degrees(diagonal_lock_angle_rad(smoke.design))
+    assert smoke.summary["top_hinge_angle_phase_b_deg"] == pytest.approx(lock, abs=3.0)
