@@ -11,6 +11,7 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import analytic
@@ -57,8 +58,13 @@ def test_report_files_agree_with_solve_and_with_the_summary(tmp_path, sim_folder
     assert run_cli("--sim-results", str(sim_folder), "--out", str(out)) == 0
     for name in REPORT:
         assert (out / name).stat().st_size > 0
-    for name in ("force.png", "profile.png"):
+    from matplotlib.image import imread
+
+    for name, size_in in (("force.png", (9.0, 9.0)), ("profile.png", (8.0, 5.0))):
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        image = imread(out / name)
+        assert image.shape[:2] == (round(size_in[1] * 120), round(size_in[0] * 120))
+        assert len(np.unique(image.reshape(-1, image.shape[2]), axis=0)) > 100  # drawn, not blank
     data, csv_rows, md = read_report(out)
     summary = json.loads((sim_folder / "summary.json").read_text())
     rows = {r["id"]: r for r in data["rows"]}
