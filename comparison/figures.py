@@ -13,6 +13,7 @@ Every artist carries a ``gid`` so that tests and readers can find it.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -22,6 +23,9 @@ from analytic.design import MastDesign
 from comparison.paper_data import PaperTable2
 from comparison.results_reader import SimulationResults
 from comparison.table import Table2
+
+if TYPE_CHECKING:
+    from analytic.solver import TransitionZoneSolution
 
 PHASE_COLOURS = {"A": "#f2d7d5", "B": "#d5f5e3", "C": "#d6eaf8"}
 BAND_COLOURS = {"paper_simulation": "tab:orange", "paper_test": "tab:purple"}
@@ -107,7 +111,7 @@ def eq6_assumption_deg(design: MastDesign, s_m: np.ndarray) -> np.ndarray:
     return design.theta_coil_deg + (design.theta_deploy_deg - design.theta_coil_deg) * frac
 
 
-def profile_figure(solution, sim: SimulationResults | None, design: MastDesign) -> Figure:
+def profile_figure(solution: TransitionZoneSolution, sim: SimulationResults | None, design: MastDesign) -> Figure:
     """Helical angle against arc length over the transition zone (like Figures 17(a) and 18)."""
     fig, ax = _new_figure(8.0, 5.0)
     s = np.asarray(solution.arc_length_m, dtype=float)

@@ -9,12 +9,15 @@ every numerical row other than itself, and marked against the paper's 5 % criter
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from analytic.design import MastDesign
 from comparison.errors import CRITERION_PERCENT, relative_error_percent, within_criterion
 from comparison.paper_data import PaperTable2
 from comparison.results_reader import SimulationResults
+
+if TYPE_CHECKING:
+    from analytic.solver import TransitionZoneSolution
 
 
 @dataclass(frozen=True)
@@ -52,7 +55,7 @@ class NumericalRun:
     one-line reason why it has none (``analytic.NoRootError`` for an option combination)."""
 
     option_text: dict[str, str]
-    solution: Any  # analytic TransitionZoneSolution, or None when not solved
+    solution: TransitionZoneSolution | None  # None when not solved
     failure: str | None = None
 
     @property
