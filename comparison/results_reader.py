@@ -265,4 +265,8 @@ def read_committed_run() -> SimulationResults:
     if not folder.is_dir():
         raise DesignError(f"the committed SSS-1 run {str(COMMITTED_RUN)!r} is absent (looked in {str(folder)!r}): "
                           "give --sim-results DIR or --simulate PRESET")
-    return read_results(folder)
+    try:
+        return read_results(folder)
+    except DesignError as exc:  # e.g. the run is still being written
+        raise DesignError(f"the committed SSS-1 run is not usable: {exc} "
+                          "(or give --sim-results DIR or --simulate PRESET)") from None

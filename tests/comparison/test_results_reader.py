@@ -142,3 +142,13 @@ def test_a_profile_file_with_a_header_and_no_rows_means_no_profile(synthetic_res
     (synthetic_results / "transition_profile.csv").write_text("arc_length_m,helical_angle_deg\n")
     sim = read_results(synthetic_results)
     assert not sim.has_profile and sim.profile_arc_length_m.shape == (0,)
+
+
+def test_an_incomplete_committed_run_names_the_missing_file_and_the_alternatives(synthetic_results, monkeypatch):
+    (synthetic_results / "summary.json").unlink()  # e.g. the full run is still being computed
+    monkeypatch.setattr(results_reader, "COMMITTED_RUN", synthetic_results)
+    with pytest.raises(DesignError) as info:
+        read_committed_run()
+    message = str(info.value)
+    assert "\n" not in message and "committed SSS-1 run is not usable" in message
+    assert "summary.json" in message and "--sim-results DIR" in message
