@@ -26,7 +26,7 @@ class SimulationConfig:
     speed_m_per_s: float = _p(0.030, "slider (top plate) speed, paper Section 3.1: 30 mm/s")
     ramp_time_s: float = _p(0.2, "slider speed ramps up smoothly over this time")
     duration_s: float | None = _p(None, "simulated time after the slider starts; None: 99 % of the full travel N (t - h1)")
-    phase_c_duration_s: float | None = _p(None, "run on this long after phase C starts (<= 1 coiled bay); None: half a bay period (t-h1)/v")
+    phase_c_duration_s: float = _p(0.2, "run on this long after phase C starts (<= 1 coiled bay); the end of phase C crawls")
     # --- mesh -------------------------------------------------------------------------------------
     elements_per_bay: int = _p(4, "geometrically exact beam elements per longeron bay")
     batten_elements: int = _p(2, "beam elements per batten")
@@ -86,8 +86,8 @@ def _validate(c: SimulationConfig) -> None:
         v = getattr(c, name)
         if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
             _fail(name, v, f"0 <= {name} < inf")
-    if c.phase_c_duration_s is not None and not (math.isfinite(c.phase_c_duration_s) and c.phase_c_duration_s >= 0):
-        _fail("phase_c_duration_s", c.phase_c_duration_s, "0 <= phase_c_duration_s < inf (or none)")
+    if not (math.isfinite(c.phase_c_duration_s) and c.phase_c_duration_s >= 0):
+        _fail("phase_c_duration_s", c.phase_c_duration_s, "0 <= phase_c_duration_s < inf")
     if c.duration_s is not None and not (math.isfinite(c.duration_s) and c.duration_s > 0):
         _fail("duration_s", c.duration_s, "0 < duration_s < inf (or none: until deployed)")
     for name, low in (("elements_per_bay", 1), ("batten_elements", 1), ("profile_samples", 1)):

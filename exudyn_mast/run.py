@@ -78,9 +78,11 @@ def simulate(design: MastDesign, config: SimulationConfig | None = None, command
     monitor.active = True
     _sample(model, series, t0, t0, monitor)
     bar = _progress(config, duration)
+    stop_request: list[str] = []
+    previous = _install_stop_handlers(stop_request)
     failure, t, dt = None, t0, config.output_period_s
     n_chunks = int(round(duration / dt))
-    tail = config.phase_c_duration_s if config.phase_c_duration_s is not None else 0.5 * design.travel_per_bay_m / config.speed_m_per_s
+    tail = config.phase_c_duration_s
     stop_at = None
     for i in range(n_chunks):
         if stop_at is None and series.cols["coiled_bays"][-1] <= 1:
@@ -100,9 +102,14 @@ def simulate(design: MastDesign, config: SimulationConfig | None = None, command
             break
         t = t_next
         wrap()
+        if stop_request:
+            failure = f"stopped by {stop_request[0]} at t = {t - t0:.4f} s after the slider start (of {duration:.3f} s)"
         _sample(model, series, t, t0, monitor)
         if bar is not None:
             bar.update(dt)
+        if failure:
+            break
+    _restore_handlers(previous)
     if bar is not None:
         bar.close()
     result = SimulationResult(design=design, config=config, series=series, monitor=monitor, t0=t0,
@@ -112,6 +119,27 @@ def simulate(design: MastDesign, config: SimulationConfig | None = None, command
         err.result = result  # type: ignore[attr-defined]
         raise err
     return result
+
+
+def _install_stop_handlers(stop_request: list[str]) -> dict:
+    """SIGTERM / SIGINT end the run after the current chunk, keeping (and writing) the series."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return {}
+
+    def handler(signum, frame):  # noqa: ARG001
+        stop_request.append(signal.Signals(signum).name)
+
+    return {sig: signal.signal(sig, handler) for sig in (signal.SIGTERM, signal.SIGINT)}
+
+
+def _restore_handlers(previous: dict) -> None:
+    import signal
+
+    for sig, h in previous.items():
+        signal.signal(sig, h)
 
 
 def _progress(config: SimulationConfig, duration: float):
