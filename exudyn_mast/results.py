@@ -211,23 +211,6 @@ class SimulationResult:
                 w.writerow([_fmt(a), _fmt(b)])
         return out
 
-    def write_downsampled_tension(self, path: str | Path, period_s: float = 0.01) -> Path:
-        """Per-step tension resampled to ``period_s`` (block means), for committing a full run."""
-        ts, f, z = self.step_time_s, self.step_tension_N, self.step_plate_m
-        edges = np.arange(0.0, ts[-1] + period_s, period_s)
-        idx = np.digitize(ts, edges) - 1
-        path = Path(path)
-        with open(path, "w", newline="", encoding="utf-8") as fh:
-            w = csv.writer(fh)
-            w.writerow(["time_s", "lanyard_tension_N", "lanyard_tension_min_N", "lanyard_tension_max_N",
-                        "top_plate_position_m"])
-            for b in range(len(edges) - 1):
-                sel = idx == b
-                if sel.any():
-                    w.writerow([_fmt(edges[b] + 0.5 * period_s), _fmt(f[sel].mean()), _fmt(f[sel].min()),
-                                _fmt(f[sel].max()), _fmt(z[sel].mean())])
-        return path
-
 
 def _fmt(x: float) -> str:
     return "nan" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.7g}"

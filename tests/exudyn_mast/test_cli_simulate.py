@@ -41,3 +41,19 @@ def test_failed_solver_says_when_and_keeps_the_series(tmp_path):
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["failure"] and "solver failed" in summary["failure"]
     assert (tmp_path / "timeseries.csv").read_text().count("\n") >= 2
+
+
+def test_importing_the_package_does_not_import_exudyn():
+    code = "import sys, exudyn_mast; c = exudyn_mast.SimulationConfig(); print('exudyn' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.stdout.strip() == "False", out.stderr
+
+
+@pytest.mark.parametrize("field, value", [("step_s", 0.0), ("spectral_radius", 1.5), ("batten_joint", "glued"),
+                                          ("contact_restitution", 0.0), ("output_period_s", 1e-4)])
+def test_config_rejects_out_of_range_values(field, value):
+    from analytic.errors import DesignError
+    from exudyn_mast import SimulationConfig
+
+    with pytest.raises(DesignError, match=field):
+        SimulationConfig(**{field: value})
