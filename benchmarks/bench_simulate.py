@@ -25,10 +25,11 @@ import json, resource, sys, time, warnings
 sys.path.insert(0, {root!r})
 warnings.filterwarnings("ignore")
 from exudyn_mast import SimulationConfig, simulate
-from exudyn_mast.presets import load_simulation_preset, smoke_config_overrides
+from analytic.presets import load_preset
+from exudyn_mast.presets import smoke_config_overrides
 import exudyn_mast.run as run
 name, duration = {name!r}, {duration!r}
-design = load_simulation_preset(name)
+design = load_preset(name)
 over = smoke_config_overrides() if name == "smoke" else {{}}
 if duration is not None:
     over["duration_s"] = duration

@@ -5,7 +5,6 @@ This is what ``exudyn-mast table2`` runs (:mod:`exudyn_mast.cli.table2` only par
 
 from __future__ import annotations
 
-import dataclasses
 import inspect
 from dataclasses import dataclass
 from pathlib import Path
@@ -44,49 +43,20 @@ class Table2Report:
     solutions: list[Any]
 
 
-def _config_value(config_class: type, name: str, text: str) -> Any:
-    """Text of ``--sim-set NAME=VALUE`` -> the type of that SimulationConfig field."""
-    kinds = {f.name: str(f.type) for f in dataclasses.fields(config_class)}
-    if name not in kinds:
-        raise DesignError(f"--sim-set {name}: unknown simulation setting: allowed {', '.join(kinds)}")
-    kind, low = kinds[name], text.strip().lower()
-    if "None" in kind and low in ("none", ""):
-        return None
-    if kind.startswith("bool"):
-        if low not in ("true", "false", "1", "0"):
-            raise DesignError(f"--sim-set {name}={text!r} is invalid: allowed true or false")
-        return low in ("true", "1")
-    for number, parse in (("int", int), ("float", float)):
-        if kind.startswith(number):
-            try:
-                return parse(text)
-            except ValueError:
-                raise DesignError(f"--sim-set {name}={text!r} is invalid: allowed a number ({kind})") from None
-    return text
-
-
-def _simulation_preset(name: str) -> MastDesign:
-    """A paper preset, or a simulation-only one such as ``smoke`` (exudyn_mast.presets, no Exudyn import)."""
-    try:
-        from exudyn_mast.presets import load_simulation_preset
-    except ImportError:
-        return load_preset(name)
-    return load_simulation_preset(name)
-
-
 def simulate_preset(preset: str, out_dir: Path, settings: dict[str, str] | None = None,
                     command: str = "") -> SimulationResults:
     """Run the Exudyn simulation of a preset (imported lazily), write it under ``out_dir`` and read it back.
 
     ``settings`` (``--sim-set NAME=VALUE``) change fields of the default ``exudyn_mast.SimulationConfig``.
     """
-    design = _simulation_preset(preset)
+    design = load_preset(preset)
     try:
         import exudyn_mast
+        from exudyn_mast.config import parse_config_value
         simulate, config_class = exudyn_mast.simulate, exudyn_mast.SimulationConfig
     except (ImportError, AttributeError) as exc:
         raise MastError(f"--simulate {preset}: the Exudyn simulation is not available ({exc})") from None
-    changes = {k: _config_value(config_class, k, v) for k, v in (settings or {}).items()}
+    changes = {k: parse_config_value(k, v) for k, v in (settings or {}).items()}
     config = config_class(**changes)
     folder = Path(out_dir) / f"simulation_{preset}"
     takes_command = "command" in inspect.signature(simulate).parameters

@@ -50,7 +50,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--bays", type=int)
     ap.add_argument("--elements-per-bay", type=int)
     ap.add_argument("--step", type=float)
-    ap.add_argument("--config", action="append", default=[], metavar="FIELD=VALUE")
+    ap.add_argument("--sim-set", action="append", default=[], metavar="FIELD=VALUE")
     args = ap.parse_args(argv)
     out = Path(args.out)
     run_dir = out / "run"
@@ -62,8 +62,8 @@ def main(argv: list[str] | None = None) -> int:
         cmd += ["--elements-per-bay", str(args.elements_per_bay)]
     if args.step:
         cmd += ["--step", str(args.step)]
-    for item in args.config:
-        cmd += ["--config", item]
+    for item in args.sim_set:
+        cmd += ["--sim-set", item]
     print("running:", " ".join(cmd), flush=True)
     rc = subprocess.call(cmd, cwd=ROOT)
     if (run_dir / "summary.json").exists():

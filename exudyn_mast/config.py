@@ -117,7 +117,7 @@ def field_doc(name: str) -> str:
 
 
 def parse_config_value(name: str, text: str) -> Any:
-    """Convert ``--config FIELD=VALUE`` text to the field's type (one-line DesignError otherwise)."""
+    """Convert ``--sim-set FIELD=VALUE`` text to the field's type (one-line DesignError otherwise)."""
     kinds = {f.name: f.default for f in dataclasses.fields(SimulationConfig)}
     if name not in kinds:
         raise DesignError(f"unknown simulation option {name!r}: allowed {', '.join(kinds)}")

@@ -5,7 +5,7 @@ from importlib import import_module
 from analytic.design import MastDesign
 from analytic.errors import DesignError
 
-PRESETS = ("sss1",)
+PRESETS = ("sss1", "smoke")
 
 
 def load_preset(name: str) -> MastDesign:

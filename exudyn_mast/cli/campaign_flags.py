@@ -8,13 +8,11 @@ import json
 import sys
 from typing import Any
 
-from analytic.design import MastDesign, load_toml
-from exudyn_mast.cli.common import add_design_arguments, split_assignment
-from exudyn_mast.presets import SIMULATION_PRESETS, load_simulation_preset
+from exudyn_mast.cli.common import add_design_arguments, design_from_args, split_assignment
 
 
 def add_model_arguments(parser: argparse.ArgumentParser) -> None:
-    add_design_arguments(parser, presets=SIMULATION_PRESETS)
+    add_design_arguments(parser)
     parser.add_argument("--option", dest="options", action="append", default=[], metavar="NAME=VALUE",
                         help="analytic solver option for every run (repeatable)")
     parser.add_argument("--simulate", action="store_true", help="run the Exudyn simulation per point "
@@ -32,14 +30,6 @@ def add_execution_arguments(parser: argparse.ArgumentParser, default_out: str) -
                         help="run on an existing Dask cluster, e.g. tcp://HOST:8786")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true", help="print the result as one JSON object")
-
-
-def design_from_args(args: argparse.Namespace) -> MastDesign:
-    """``--design`` file, else ``--preset`` (paper presets and the few-bay ``smoke``), then each ``--set``."""
-    design = load_toml(args.design) if args.design else load_simulation_preset(args.preset)
-    for item in args.set_fields:
-        design = design.with_field_text(*split_assignment(item, "--set"))
-    return design
 
 
 def model_kwargs(args: argparse.Namespace) -> dict[str, Any]:

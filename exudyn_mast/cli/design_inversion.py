@@ -8,7 +8,6 @@ from analytic.design import save_toml
 from analytic.errors import DesignError
 from exudyn_mast.cli.campaign_flags import design_from_args, print_json
 from exudyn_mast.cli.common import add_design_arguments, split_assignment
-from exudyn_mast.presets import SIMULATION_PRESETS
 
 
 def register(subparsers: argparse._SubParsersAction, name: str) -> None:
@@ -17,7 +16,7 @@ def register(subparsers: argparse._SubParsersAction, name: str) -> None:
     parser.add_argument("--target-force", type=float, required=True, metavar="NEWTONS", help="target F_L in N")
     parser.add_argument("--free", required=True, metavar="FIELD", help="the design field to solve for")
     parser.add_argument("--bounds", metavar="LO:HI", help="search interval (default: half to twice the nominal)")
-    add_design_arguments(parser, presets=SIMULATION_PRESETS)
+    add_design_arguments(parser)
     parser.add_argument("--option", dest="options", action="append", default=[], metavar="NAME=VALUE",
                         help="analytic solver option (repeatable)")
     parser.add_argument("--save", metavar="FILE.toml", help="write the found design as TOML")

@@ -11,25 +11,20 @@ import json
 import shlex
 import sys
 
-from analytic.design import load_toml
 from analytic.errors import DesignError, SolverError
+from exudyn_mast.cli import common
 
 
 def register(subparsers, name: str) -> None:
     p = subparsers.add_parser(name, help="Exudyn deployment simulation (lanyard tension over time)",
                               description=__doc__.splitlines()[0])
-    from exudyn_mast.presets import SIMULATION_PRESETS
-
-    p.add_argument("--preset", default="sss1", help=f"named design ({', '.join(SIMULATION_PRESETS)}); default sss1")
-    p.add_argument("--design", metavar="FILE.toml", help="design file (overrides --preset)")
-    p.add_argument("--set", dest="set_fields", action="append", default=[], metavar="FIELD=VALUE",
-                   help="change one design field (repeatable)")
+    common.add_design_arguments(p)
     p.add_argument("--bays", type=int, help="number of bays (sets number_of_bays)")
     p.add_argument("--speed", type=float, metavar="M_PER_S", help="slider speed (default 0.03)")
     p.add_argument("--elements-per-bay", type=int, metavar="N", help="beam elements per longeron bay (default 4)")
     p.add_argument("--step", type=float, metavar="S", help="maximum time step h (default 0.002)")
     p.add_argument("--duration", type=float, metavar="S", help="simulated time after the slider starts")
-    p.add_argument("--config", dest="config_fields", action="append", default=[], metavar="FIELD=VALUE",
+    p.add_argument("--sim-set", dest="config_fields", action="append", default=[], metavar="FIELD=VALUE",
                    help="change one SimulationConfig field (repeatable), e.g. spectral_radius=0.6")
     p.add_argument("--out", metavar="DIR", help="write summary.json, timeseries.csv, transition_profile.csv here")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
@@ -39,26 +34,19 @@ def register(subparsers, name: str) -> None:
 
 
 def design_from_args(args: argparse.Namespace):
-    from exudyn_mast.cli.common import split_assignment
-    from exudyn_mast.presets import load_simulation_preset
-
-    design = load_toml(args.design) if args.design else load_simulation_preset(args.preset)
-    for item in args.set_fields:
-        design = design.with_field_text(*split_assignment(item, "--set"))
+    design = common.design_from_args(args)
     if args.bays is not None:
         design = design.with_field_text("number_of_bays", str(args.bays))
     return design
 
 
 def config_from_args(args: argparse.Namespace):
-    from exudyn_mast.cli.common import split_assignment
     from exudyn_mast.config import SimulationConfig, parse_config_value
-
     from exudyn_mast.presets import smoke_config_overrides
 
     changes = dict(smoke_config_overrides()) if args.preset == "smoke" and not args.design else {}
     for item in args.config_fields:
-        name, text = split_assignment(item, "--config")
+        name, text = common.split_assignment(item, "--sim-set")
         changes[name] = parse_config_value(name, text)
     for flag, name in (("speed", "speed_m_per_s"), ("elements_per_bay", "elements_per_bay"), ("step", "step_s"),
                        ("duration", "duration_s")):

@@ -168,10 +168,8 @@ def test_simulate_calls_exudyn_mast_simulate_with_the_preset_and_reads_what_it_w
 
     monkeypatch.setattr(exudyn_mast, "simulate", simulate, raising=False)
     monkeypatch.setattr(exudyn_mast, "SimulationConfig", lambda: "default-config", raising=False)
-    from exudyn_mast.presets import load_simulation_preset
-
     assert run_cli("--simulate", preset, "--out", str(tmp_path / "out")) == 0
-    assert calls == [(load_simulation_preset(preset), "default-config",
+    assert calls == [(analytic.load_preset(preset), "default-config",
                       f"exudyn-mast table2 --simulate {preset} --out {tmp_path / 'out'}")]
     data, _, md = read_report(tmp_path / "out")
     assert data["provenance"]["sim_how"] == f"--simulate {preset}"
@@ -193,26 +191,16 @@ def test_readme_quick_start_on_the_committed_sss1_run(tmp_path, sss1_solution):
 
 
 def test_sim_set_is_parsed_to_the_config_field_types_and_refused_without_simulate(tmp_path, sim_folder, capsys):
-    import dataclasses
+    from exudyn_mast.config import parse_config_value  # the one parser of every --sim-set
 
-    from comparison.run import _config_value
-
-    @dataclasses.dataclass
-    class Config:  # the field kinds SimulationConfig uses (annotations as text, as in its module)
-        duration_s: "float | None" = None
-        elements_per_bay: "int" = 4
-        progress: "bool" = False
-        node_type: "str" = "RotVecLG"
-
-    assert _config_value(Config, "duration_s", "2.5") == 2.5
-    assert _config_value(Config, "duration_s", "none") is None
-    assert _config_value(Config, "elements_per_bay", "3") == 3
-    assert _config_value(Config, "progress", "true") is True
-    assert _config_value(Config, "node_type", "EP") == "EP"
-    with pytest.raises(analytic.DesignError, match="allowed duration_s"):
-        _config_value(Config, "mesh", "1")
+    assert parse_config_value("duration_s", "2.5") == 2.5
+    assert parse_config_value("duration_s", "none") is None
+    assert parse_config_value("elements_per_bay", "3") == 3
+    assert parse_config_value("progress", "true") is True
+    with pytest.raises(analytic.DesignError, match="unknown simulation option 'mesh'"):
+        parse_config_value("mesh", "1")
     with pytest.raises(analytic.DesignError, match="elements_per_bay"):
-        _config_value(Config, "elements_per_bay", "many")
+        parse_config_value("elements_per_bay", "many")
     assert run_cli("--sim-results", str(sim_folder), "--sim-set", "duration_s=1", "--out", str(tmp_path)) == 2
     assert "--sim-set" in one_line_error(capsys)
 

@@ -20,8 +20,8 @@ def _cli(*argv: str, cwd=None) -> subprocess.CompletedProcess:
     (["--bays", "0"], "number_of_bays = 0 is out of range"),
     (["--elements-per-bay", "0"], "elements_per_bay = 0 is out of range"),
     (["--set", "coil_radius_m=-2"], "coil_radius_m = -2.0 is out of range"),
-    (["--config", "spectral_radius=2"], "spectral_radius = 2.0 is out of range"),
-    (["--config", "nonsense=1"], "unknown simulation option 'nonsense'"),
+    (["--sim-set", "spectral_radius=2"], "spectral_radius = 2.0 is out of range"),
+    (["--sim-set", "nonsense=1"], "unknown simulation option 'nonsense'"),
 ])
 def test_bad_input_is_one_line_exit_2(argv, needle):
     out = _cli(*argv)
@@ -33,8 +33,8 @@ def test_bad_input_is_one_line_exit_2(argv, needle):
 def test_failed_solver_says_when_and_keeps_the_series(tmp_path):
     pytest.importorskip("exudyn")
     # a minimum step just below the step: the first step the solver must cut ends the run
-    out = _cli("--preset", "smoke", "--bays", "2", "--duration", "0.5", "--config", "relax_time_s=0",
-               "--config", "relax_free_time_s=0", "--config", "min_step_s=0.00199", "--out", str(tmp_path))
+    out = _cli("--preset", "smoke", "--bays", "2", "--duration", "0.5", "--sim-set", "relax_time_s=0",
+               "--sim-set", "relax_free_time_s=0", "--sim-set", "min_step_s=0.00199", "--out", str(tmp_path))
     assert out.returncode == 2
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and "solver failed at t =" in lines[0], out.stderr

@@ -13,7 +13,8 @@ import pytest
 pytest.importorskip("exudyn")
 
 from exudyn_mast import SimulationConfig, simulate  # noqa: E402
-from exudyn_mast.presets import load_simulation_preset, smoke_config_overrides  # noqa: E402
+from analytic.presets import load_preset  # noqa: E402
+from exudyn_mast.presets import smoke_config_overrides  # noqa: E402
 
 #: tolerance of the energy balance: |released - dissipated - kinetic - lanyard work| / released.
 #: What is left is the integrator's own (generalized-alpha) dissipation and the sampling error.
@@ -22,7 +23,7 @@ ENERGY_TOLERANCE = 0.02
 
 @pytest.fixture(scope="module")
 def smoke():
-    design = load_simulation_preset("smoke")
+    design = load_preset("smoke")
     return simulate(design, SimulationConfig(**smoke_config_overrides()))
 
 
