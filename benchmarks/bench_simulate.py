@@ -26,11 +26,11 @@ sys.path.insert(0, {root!r})
 warnings.filterwarnings("ignore")
 from exudyn_mast import SimulationConfig, simulate
 from analytic.presets import load_preset
-from exudyn_mast.presets import smoke_config_overrides
+from exudyn_mast.presets import preset_config_overrides
 import exudyn_mast.run as run
 name, duration = {name!r}, {duration!r}
 design = load_preset(name)
-over = smoke_config_overrides() if name == "smoke" else {{}}
+over = preset_config_overrides(name)
 if duration is not None:
     over["duration_s"] = duration
 relax_wall = {{}}

@@ -53,10 +53,12 @@ def simulate_preset(preset: str, out_dir: Path, settings: dict[str, str] | None 
     try:
         import exudyn_mast
         from exudyn_mast.config import parse_config_value
+        from exudyn_mast.presets import preset_config_overrides
         simulate, config_class = exudyn_mast.simulate, exudyn_mast.SimulationConfig
     except (ImportError, AttributeError) as exc:
         raise MastError(f"--simulate {preset}: the Exudyn simulation is not available ({exc})") from None
-    changes = {k: parse_config_value(k, v) for k, v in (settings or {}).items()}
+    changes = {**preset_config_overrides(preset),
+               **{k: parse_config_value(k, v) for k, v in (settings or {}).items()}}
     config = config_class(**changes)
     folder = Path(out_dir) / f"simulation_{preset}"
     takes_command = "command" in inspect.signature(simulate).parameters

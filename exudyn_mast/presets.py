@@ -14,3 +14,12 @@ def smoke_config_overrides() -> dict:
     the smoke run checks the machinery (phases, energy balance, files), not the SSS-1 numbers.
     """
     return {"speed_m_per_s": 0.15, "elements_per_bay": 2, "relax_time_s": 0.2, "relax_free_time_s": 0.05}
+
+
+def preset_config_overrides(preset: str | None) -> dict:
+    """The SimulationConfig changes that go with a design preset ({} for presets run as they are).
+
+    Every command that simulates a named preset (``simulate``, ``table2 --simulate``, ``sweep --simulate``)
+    starts from these, so ``--preset smoke`` means the same run everywhere.
+    """
+    return smoke_config_overrides() if preset == "smoke" else {}

@@ -37,7 +37,9 @@ def model_kwargs(args: argparse.Namespace) -> dict[str, Any]:
     from campaigns.parameters import resolve
 
     options = dict(split_assignment(item, "--option") for item in args.options)
-    config: dict[str, Any] = {}
+    from exudyn_mast.presets import preset_config_overrides  # no Exudyn import
+
+    config: dict[str, Any] = {} if (args.design or not args.simulate) else preset_config_overrides(args.preset)
     if args.sim_settings and not args.simulate:
         from analytic.errors import DesignError
 

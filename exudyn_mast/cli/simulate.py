@@ -42,9 +42,9 @@ def design_from_args(args: argparse.Namespace):
 
 def config_from_args(args: argparse.Namespace):
     from exudyn_mast.config import SimulationConfig, parse_config_value
-    from exudyn_mast.presets import smoke_config_overrides
+    from exudyn_mast.presets import preset_config_overrides
 
-    changes = dict(smoke_config_overrides()) if args.preset == "smoke" and not args.design else {}
+    changes = {} if args.design else preset_config_overrides(args.preset)
     for item in args.config_fields:
         name, text = common.split_assignment(item, "--sim-set")
         changes[name] = parse_config_value(name, text)

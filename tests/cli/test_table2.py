@@ -167,9 +167,13 @@ def test_simulate_calls_exudyn_mast_simulate_with_the_preset_and_reads_what_it_w
         return StandIn()
 
     monkeypatch.setattr(exudyn_mast, "simulate", simulate, raising=False)
-    monkeypatch.setattr(exudyn_mast, "SimulationConfig", lambda: "default-config", raising=False)
+    monkeypatch.setattr(exudyn_mast, "SimulationConfig", lambda **changes: ("config", changes), raising=False)
+    from exudyn_mast.presets import preset_config_overrides
+
     assert run_cli("--simulate", preset, "--out", str(tmp_path / "out")) == 0
-    assert calls == [(analytic.load_preset(preset), "default-config",
+    # the preset's own settings (smoke: faster slider, coarser mesh), as in `exudyn-mast simulate`
+    assert (preset == "smoke") == bool(preset_config_overrides(preset))
+    assert calls == [(analytic.load_preset(preset), ("config", preset_config_overrides(preset)),
                       f"exudyn-mast table2 --simulate {preset} --out {tmp_path / 'out'}")]
     data, _, md = read_report(tmp_path / "out")
     assert data["provenance"]["sim_how"] == f"--simulate {preset}"
