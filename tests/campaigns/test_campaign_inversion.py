@@ -23,18 +23,6 @@ def test_target_out_of_reach_is_a_one_line_error_with_the_reachable_range():
     assert "\n" not in str(info.value) and isinstance(info.value, DesignError)
 
 
-def _solver_available() -> bool:
-    try:
-        from analytic import solve  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
-needs_solver = pytest.mark.skipif(not _solver_available(), reason="analytic.solve not built yet")
-
-
-@needs_solver
 @pytest.mark.parametrize("field, x", [("coil_radius_m", 0.081), ("longeron_youngs_modulus_Pa", 70e9)])
 def test_round_trip_solve_at_x_then_invert_back_to_x(field, x):
     import campaigns
@@ -48,7 +36,6 @@ def test_round_trip_solve_at_x_then_invert_back_to_x(field, x):
     assert result.lanyard_tension_N == pytest.approx(target, rel=1e-8)
 
 
-@needs_solver
 def test_analytic_target_out_of_reach():
     import campaigns
 

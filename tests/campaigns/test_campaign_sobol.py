@@ -45,15 +45,6 @@ def test_failed_runs_stop_the_analysis_with_a_clear_error(tmp_path):
                         out=tmp_path, workers=1, progress=False)
 
 
-def _solver_available() -> bool:
-    try:
-        from analytic import solve  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
-@pytest.mark.skipif(not _solver_available(), reason="analytic.solve not built yet")
 def test_lanyard_tension_indices_match_the_linearised_variance_and_ignore_the_plate_mass(tmp_path):
     """Over narrow ranges F_L is nearly linear, so S1_i = ST_i -> (dF/dx_i)^2 Var(x_i) / sum_j (...), with
     the derivatives from central differences of analytic.solve; the top-plate mass, absent from the

@@ -8,17 +8,6 @@ import pytest
 from exudyn_mast.cli import main
 
 
-def _solver_available() -> bool:
-    try:
-        from analytic import solve  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
-needs_solver = pytest.mark.skipif(not _solver_available(), reason="analytic.solve not built yet")
-
-
 def _one_line_error(capsys, argv, *fragments):
     try:
         code = main(argv)
@@ -52,7 +41,6 @@ def test_bad_input_is_one_line_on_stderr_exit_2(capsys, argv, fragments):
     _one_line_error(capsys, argv, *fragments)
 
 
-@needs_solver
 def test_sweep_writes_rows_plot_and_resumes(capsys, tmp_path):
     argv = ["sweep", "--vary", "coil_radius_m=0.07:0.08:3", "--vary", "twist_rule=per_rod,zero",
             "--out", str(tmp_path), "--workers", "2", "--no-progress", "--json"]
@@ -80,7 +68,6 @@ def test_sweep_writes_rows_plot_and_resumes(capsys, tmp_path):
     _one_line_error(capsys, changed, "holds a different campaign")
 
 
-@needs_solver
 def test_sweep_on_a_dask_cluster(capsys, tmp_path):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False, protocol="tcp://",
@@ -90,7 +77,6 @@ def test_sweep_on_a_dask_cluster(capsys, tmp_path):
     assert code == 0 and json.loads(capsys.readouterr().out)["computed"] == 2
 
 
-@needs_solver
 def test_sensitivity_and_uncertainty_commands(capsys, tmp_path):
     assert main(["sensitivity", "--range", "coil_radius_m=2%", "--range", "batten_pitch_m=2%", "--samples", "16",
                  "--out", str(tmp_path / "s"), "--workers", "1", "--no-progress", "--json"]) == 0
@@ -103,7 +89,6 @@ def test_sensitivity_and_uncertainty_commands(capsys, tmp_path):
     assert (tmp_path / "u" / "histogram.png").exists()
 
 
-@needs_solver
 def test_design_inversion_round_trip_and_out_of_reach(capsys, tmp_path):
     from analytic import load_preset, solve
 
