@@ -6,6 +6,7 @@ Every user error (bad field, option, file) ends as one line on stderr and exit c
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from importlib import import_module
 
@@ -55,3 +56,6 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         sys.stderr.write(f"exudyn-mast {args.command}: interrupted\n")
         return 130
+    except BrokenPipeError:  # output piped into `head` and the like: stop quietly (Python docs, signal)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0

@@ -80,3 +80,17 @@ def test_errors_are_one_line_exit_2(args, words):
     assert len(lines) == 1, proc.stderr
     for word in words:
         assert word in lines[0]
+
+
+def test_output_piped_into_a_closed_reader_is_no_traceback():
+    """`exudyn-mast solve | head -1`: the reader closes the pipe early; no BrokenPipeError traceback."""
+    import subprocess
+    import sys
+
+    proc = subprocess.Popen([sys.executable, "-m", "exudyn_mast.cli", "solve"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    proc.stdout.readline()
+    proc.stdout.close()  # like `head -1` exiting
+    stderr = proc.stderr.read().decode()
+    proc.wait(timeout=120)
+    assert "Traceback" not in stderr and proc.returncode == 0
