@@ -131,18 +131,14 @@ def resolve(name: str, mode: str) -> Parameter:
         if name == "name":
             raise DesignError("the design field 'name' is a label and cannot be varied")
         return Parameter(name, "design", design_types[name])
-    if mode == "analytic":
-        options = solver_option_types()
-        if name in options:
-            return Parameter(name, "option", *options[name])
-        raise DesignError(f"unknown field or option {name!r}: allowed design fields "
-                          f"{', '.join(n for n in field_names() if n != 'name')} or solver options "
-                          f"{', '.join(options)}")
-    if mode == "simulate":
-        config = simulation_config_types()
-        if name in config:
-            return Parameter(name, "config", *config[name])
-        raise DesignError(f"unknown field or simulation setting {name!r}: allowed design fields "
-                          f"{', '.join(n for n in field_names() if n != 'name')} or simulation settings "
-                          f"{', '.join(config)}")
-    raise DesignError(f"unknown campaign mode {mode!r}: allowed analytic, simulate, function")
+    # mode -> (parameter kind, what one is called, what they are called, their types)
+    models = {"analytic": ("option", "option", "solver options", solver_option_types),
+              "simulate": ("config", "simulation setting", "simulation settings", simulation_config_types)}
+    if mode not in models:
+        raise DesignError(f"unknown campaign mode {mode!r}: allowed analytic, simulate, function")
+    kind, one, many, types = models[mode]
+    table = types()
+    if name in table:
+        return Parameter(name, kind, *table[name])
+    raise DesignError(f"unknown field or {one} {name!r}: allowed design fields "
+                      f"{', '.join(n for n in field_names() if n != 'name')} or {many} {', '.join(table)}")
