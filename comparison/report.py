@@ -54,11 +54,12 @@ class Provenance:
 
     command: str
     sim_folder: str
-    sim_is_default: bool  # True: no --sim-results, the committed full SSS-1 run was used
+    sim_is_default: bool  # True: no --sim-results, the committed SSS-1 run was used
     sim_how: str  # "committed run", "--sim-results", "--simulate PRESET"
     sim_summary_provenance: dict[str, Any]
     design_name: str
     design_note: str
+    sim_end_note: str = ""  # why the simulation ended before phase C, if it did
     package_version: str = field(default_factory=package_version)
     versions: dict[str, str] = field(default_factory=library_versions)
     date_utc: str = field(default_factory=lambda: _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"))
@@ -66,10 +67,11 @@ class Provenance:
     def sim_sentence(self) -> str:
         p = self.sim_summary_provenance
         made = f"written by `{p.get('command', '?')}` on {p.get('date', '?')}"
+        end = f". {self.sim_end_note}" if self.sim_end_note else ""
         if self.sim_is_default:
-            return (f"`{self.sim_folder}`, the committed full SSS-1 run, used by default because no "
-                    f"--sim-results was given ({made})")
-        return f"`{self.sim_folder}` ({self.sim_how}; {made})"
+            return (f"`{self.sim_folder}`, the committed SSS-1 run, used by default because no "
+                    f"--sim-results was given ({made}){end}")
+        return f"`{self.sim_folder}` ({self.sim_how}; {made}){end}"
 
 
 def _g(value: Any) -> str:

@@ -20,7 +20,7 @@ import numpy as np
 from analytic.design import MastDesign, from_dict
 from analytic.errors import DesignError
 
-#: the committed full SSS-1 run, relative to the repository root
+#: the committed SSS-1 run, relative to the repository root
 COMMITTED_RUN = Path("experiments") / "results" / "sss1"
 SUMMARY_FILE = "summary.json"
 TENSION_FILES = ("timeseries.csv", "tension_downsampled.csv")  # first one present is read
@@ -254,13 +254,13 @@ def read_results(folder: str | Path) -> SimulationResults:
 
 
 def committed_run_folder() -> Path:
-    """Where the committed full SSS-1 run is: beside this package (repository root), else the working folder."""
+    """Where the committed SSS-1 run is: beside this package (repository root), else the working folder."""
     candidates = [Path(__file__).resolve().parents[1] / COMMITTED_RUN, Path.cwd() / COMMITTED_RUN]
     return next((c for c in candidates if c.is_dir()), candidates[0])
 
 
 def read_committed_run() -> SimulationResults:
-    """The committed full SSS-1 run, or a one-line error saying it is absent and what to give instead."""
+    """The committed SSS-1 run, or a one-line error saying it is absent and what to give instead."""
     folder = committed_run_folder()
     if not folder.is_dir():
         raise DesignError(f"the committed SSS-1 run {str(COMMITTED_RUN)!r} is absent (looked in {str(folder)!r}): "

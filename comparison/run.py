@@ -96,6 +96,16 @@ def _display(path: Path) -> str:
         return str(path)
 
 
+def _end_note(summary: dict) -> str:
+    """One sentence if the simulation ended before phase C (stopped or failed), else ''."""
+    if summary.get("phase_c_reached", True) and not summary.get("failure"):
+        return ""
+    why = summary.get("failure") or "it ended before its coil was used up"
+    window = summary.get("phase_b_window_s") or [None, float("nan")]
+    return (f"The run ended before phase C ({why}); its phase-B figures cover "
+            f"{summary.get('phase_b_whole_periods')} whole bay periods up to {window[1]:.2f} s")
+
+
 def _design_note(design: MastDesign) -> str:
     same = to_dict(design) == to_dict(load_preset("sss1"))
     tail = "identical to the embedded preset sss1" if same else "differs from the embedded preset sss1"
@@ -122,7 +132,7 @@ def table2_report(out_dir: str | Path, command: str, sim_results: str | Path | N
     figures.save(figures.profile_figure(default, sim, design), out / "profile.png")
     prov = Provenance(command=command, sim_folder=folder, sim_is_default=choice.is_default, sim_how=choice.how,
                       sim_summary_provenance=dict(sim.summary.get("provenance", {})), design_name=design.name,
-                      design_note=_design_note(design))
+                      design_note=_design_note(design), sim_end_note=_end_note(sim.summary))
     extra = {
         "design": to_dict(design),
         "numerical": [{"options_asked": r.option_text, "failure": r.failure,

@@ -1,11 +1,12 @@
 """Mesh and step convergence of the phase-B lanyard tension (issue 3, item 6).
 
 At a reduced bay count (default 8: a full transition zone plus coil, at a fraction of the 21-bay cost),
-runs the SSS-1 deployment at 30 mm/s with N and 2N elements per bay and with step h and h/2, each
+runs the SSS-1 deployment at 30 mm/s with N and 2N elements per bay and with step h and h/2 (and,
+with ``--cases ...,coarse``, N/2 elements per bay, to see whether a coarser mesh would do), each
 through ``experiments/simulate_sss1.py`` (the project's command), and writes
 ``experiments/results/sss1/convergence/convergence.csv`` and ``.md``.
 
-    python experiments/convergence_sss1.py [--bays 8] [--elements 4] [--step 0.002] [--cases base,mesh,step]
+    python experiments/convergence_sss1.py [--bays 8] [--elements 4] [--step 0.002] [--cases base,mesh,step,coarse]
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--cases", default="base,mesh,step")
     args = ap.parse_args(argv)
     cases = {"base": (args.elements, args.step), "mesh": (2 * args.elements, args.step),
-             "step": (args.elements, args.step / 2)}
+             "step": (args.elements, args.step / 2), "coarse": (max(1, args.elements // 2), args.step)}
     for name in args.cases.split(","):
         ne, h = cases[name]
         out = OUT / f"{name}_bays{args.bays}_n{ne}_h{h:g}"

@@ -6,6 +6,7 @@ writes ``<out>/tension_downsampled.csv`` (block means of the sampled tension, 0.
 
     python experiments/simulate_sss1.py                      # 21 bays -> experiments/results/sss1
     python experiments/simulate_sss1.py --bays 8 --elements-per-bay 8 --out experiments/results/sss1_conv/n8
+    python experiments/simulate_sss1.py --set diagonal_youngs_modulus_Pa=2e9 --out experiments/results/sss1_compliant_diagonals
 """
 
 from __future__ import annotations
@@ -50,6 +51,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--bays", type=int)
     ap.add_argument("--elements-per-bay", type=int)
     ap.add_argument("--step", type=float)
+    ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE", help="design field")
     ap.add_argument("--sim-set", action="append", default=[], metavar="FIELD=VALUE")
     args = ap.parse_args(argv)
     out = Path(args.out)
@@ -62,6 +64,8 @@ def main(argv: list[str] | None = None) -> int:
         cmd += ["--elements-per-bay", str(args.elements_per_bay)]
     if args.step:
         cmd += ["--step", str(args.step)]
+    for item in args.set:
+        cmd += ["--set", item]
     for item in args.sim_set:
         cmd += ["--sim-set", item]
     print("running:", " ".join(cmd), flush=True)

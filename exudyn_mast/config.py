@@ -50,8 +50,9 @@ class SimulationConfig:
     min_step_s: float = _p(1.0e-7, "smallest step before the run is declared failed")
     spectral_radius: float = _p(0.8, "generalized-alpha spectral radius rho_infinity (numerical damping)")
     newton_relative_tolerance: float = _p(1.0e-6, "Newton relative tolerance")
+    carry_accelerations: bool = _p(True, "a chunk starts from the accelerations the previous one ended with (else: recomputed)")
     reuse_pattern: bool = _p(True, "reuse the sparse LU symbolic analysis between factorizations")
-    full_newton: bool = _p(True, "full Newton (Jacobian every iteration); else modified Newton, Jacobian every step")
+    full_newton: bool = _p(False, "full Newton (Jacobian every iteration); default modified Newton, Jacobian every step")
     node_type: str = _p("EP", "beam node type: 'EP' (Euler parameters) or 'RotVecLG' (Lie group, failed at 1.6 s in the smoke run)")
     # --- output -------------------------------------------------------------------------------------
     output_period_s: float = _p(0.01, "sampling period of the time series (and solver chunk length)")

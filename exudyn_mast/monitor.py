@@ -1,8 +1,12 @@
 """Per-step bookkeeping during the deployment: lanyard work, damper dissipation, tension series.
 
-A pre-step user function sees the converged state at the start of every step; the lanyard power F v
-and the damper power are integrated by the trapezoidal rule over the accepted steps. The state is read
-as whole coordinate vectors (fast), positions = reference + displacement of the node coordinates.
+A post-step user function sees the converged state (Lagrange multipliers included) at the end of
+every accepted step; the lanyard power F v and the damper power are integrated by the trapezoidal rule
+over these states. (A pre-step function would not do: Exudyn calls it with the *end* time of the step
+to come but the state at its start, and at the start of a chunk that does not recompute accelerations
+the multipliers, so the tension, read 0.) Each state is recorded once; a repeated time is skipped.
+The state is read as whole coordinate vectors (fast), positions = reference + displacement of the
+node coordinates.
 """
 
 from __future__ import annotations
@@ -57,8 +61,8 @@ class StepMonitor:
         return power + m.contact_damping * float(np.sum(w[closed] ** 2))
 
     def __call__(self, mbs, t: float) -> bool:
-        if not self.active:
-            return True
+        if not self.active or (self.t_last is not None and t <= self.t_last + 1e-10):
+            return True  # inactive, or a state already recorded (chunk start, retried step)
         import exudyn as exu
 
         q = mbs.systemData.GetODE2Coordinates()
@@ -70,11 +74,8 @@ class StepMonitor:
             dt = t - self.t_last
             self.dissipated_J += 0.5 * (self.p_last + p_now) * dt
             self.lanyard_work_J += 0.5 * (self.lanyard_power_last + lp_now) * dt
-            while self.times and self.times[-1] >= t:  # a rejected step was retried
-                self.times.pop(); self.tension.pop(); self.plate.pop()
-        if self.t_last is None or t > self.t_last:
-            self.times.append(t)
-            self.tension.append(tension)
-            self.plate.append(self.plate_z0 + float(q[self.plate_z]))
+        self.times.append(t)
+        self.tension.append(tension)
+        self.plate.append(self.plate_z0 + float(q[self.plate_z]))
         self.t_last, self.p_last, self.lanyard_power_last = t, p_now, lp_now
         return True

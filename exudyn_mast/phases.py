@@ -9,6 +9,8 @@ periods while the slider pulls on). The period per bay is
 measured: the mean interval between the steps of n_c inside phase B. Phase-B statistics use the whole
 periods that fit between the first step after phase A and phase C, so the fluctuation does not bias
 the mean. A bay counts as coiled while its height is within 5 % of the travel per bay above h1.
+A run that ends before n_c <= 1 (stopped or failed) has ``phase_c_reached`` false; its
+``phase_c_start_s`` is then the end of the series.
 """
 
 from __future__ import annotations
@@ -44,7 +46,8 @@ def detect_phases(time_s: np.ndarray, coiled_bays: np.ndarray, transition_segmen
         b_start, b_end = start, start + whole * period
     else:  # less than one whole period: use all of phase B
         b_start, b_end = a_end, c_start
-    return {"phase_a_end_s": a_end, "phase_c_start_s": c_start, "period_per_bay_s": period,
+    return {"phase_a_end_s": a_end, "phase_c_start_s": c_start, "phase_c_reached": bool(gone.size),
+            "period_per_bay_s": period,
             "stats_start_s": b_start, "stats_end_s": b_end, "whole_periods": int(max(whole, 0))}
 
 

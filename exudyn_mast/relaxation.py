@@ -34,8 +34,8 @@ def relax(model: MastModel, wrap=None) -> float:
         while t < end - 1e-12:
             t_next = min(end, t + cfg.output_period_s)
             try:
-                ok = model.mbs.SolveDynamic(dynamic_settings(cfg, t, t_next, cfg.relax_spectral_radius),
-                                            updateInitialValues=True)
+                ok = model.mbs.SolveDynamic(dynamic_settings(cfg, t, t_next, cfg.relax_spectral_radius,
+                                                             continuing=t > 0.0), updateInitialValues=True)
             except Exception as exc:  # exudyn raises SolverError on a failed step
                 ok, cause = False, str(exc).strip() or type(exc).__name__
             else:

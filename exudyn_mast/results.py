@@ -138,6 +138,7 @@ class SimulationResult:
         out["nominal_period_per_bay_s"] = self.nominal_period_s
         out["phase_b_window_s"] = None if ph is None else [ph["stats_start_s"], ph["stats_end_s"]]
         out["phase_b_whole_periods"] = None if ph is None else ph["whole_periods"]
+        out["phase_c_reached"] = False if ph is None else ph["phase_c_reached"]
         if ph is not None:
             bal = balance
             travel = float(np.interp(ph["stats_end_s"], self.step_time_s, self.step_plate_m)

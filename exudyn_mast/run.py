@@ -71,11 +71,12 @@ def simulate(design: MastDesign, config: SimulationConfig | None = None, command
 
     t0 = relax(model, wrap)
     monitor = StepMonitor(model)
-    model.mbs.SetPreStepUserFunction(monitor)
+    model.mbs.SetPostStepUserFunction(monitor)
     start_slider(model.mbs, model.slider, t0, config.speed_m_per_s, config.ramp_time_s)
     duration = config.duration_s if config.duration_s is not None else default_duration_s(design, config)
     series = Series(design.transition_segments + 1)
     monitor.active = True
+    monitor(model.mbs, t0)  # the relaxed state: the first step starts from it
     _sample(model, series, t0, t0, monitor)
     bar = _progress(config, duration)
     stop_request: list[str] = []
@@ -91,7 +92,8 @@ def simulate(design: MastDesign, config: SimulationConfig | None = None, command
             break
         t_next = t0 + (i + 1) * dt
         try:
-            ok = model.mbs.SolveDynamic(dynamic_settings(config, t, t_next), updateInitialValues=True)
+            ok = model.mbs.SolveDynamic(dynamic_settings(config, t, t_next, continuing=True),
+                                        updateInitialValues=True)
         except Exception as exc:  # exudyn raises SolverError or RuntimeError on a failed step
             ok, cause = False, str(exc).strip().splitlines()[-1] if str(exc).strip() else type(exc).__name__
         else:

@@ -5,7 +5,15 @@ from __future__ import annotations
 from exudyn_mast.config import SimulationConfig
 
 
-def dynamic_settings(config: SimulationConfig, start_s: float, end_s: float, spectral_radius: float | None = None):
+def dynamic_settings(config: SimulationConfig, start_s: float, end_s: float, spectral_radius: float | None = None,
+                     continuing: bool = False):
+    """Settings for one chunk [start_s, end_s]; ``continuing``: the chunk prolongs the previous one.
+
+    A continuing chunk keeps the accelerations the previous chunk ended with (``carry_accelerations``)
+    instead of recomputing them from the equations of motion: that costs one extra factorization per
+    chunk (measured 35 % of the run at 5 steps per chunk) and, per the Exudyn docs, leaves out the
+    accelerations that follow from constraint user functions (the slider's offset function).
+    """
     import exudyn as exu
 
     s = exu.SimulationSettings()
@@ -21,6 +29,9 @@ def dynamic_settings(config: SimulationConfig, start_s: float, end_s: float, spe
     ti.newton.relativeTolerance = config.newton_relative_tolerance
     ti.newton.absoluteTolerance = 1e-10
     ti.verboseMode = 0
+    if continuing and config.carry_accelerations:
+        ti.generalizedAlpha.computeInitialAccelerations = False
+        ti.generalizedAlpha.resetAccelerations = False
     s.linearSolver.solverType = exu.LinearSolverType.EigenSparse
     s.parallel.numberOfThreads = 1
     s.linearSolverSettings.reuseAnalyzedPattern = config.reuse_pattern

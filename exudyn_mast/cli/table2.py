@@ -2,7 +2,7 @@
 
 Writes ``table2.md``, ``table2.csv``, ``table2.json``, ``force.png`` and ``profile.png`` into ``--out``.
 The simulation numbers come from ``--sim-results DIR``, from a fresh run (``--simulate PRESET``), or by
-default from the committed full SSS-1 run ``experiments/results/sss1/``.
+default from the committed SSS-1 run ``experiments/results/sss1/``.
 """
 
 from __future__ import annotations

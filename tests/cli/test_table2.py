@@ -2,7 +2,7 @@
 the summary it read, provenance is stated, and bad input is a one-line error (exit 2).
 
 Simulation folders here are SYNTHETIC test input (tests/comparison/synthetic.py), not physics results,
-except in the last test, which reads the committed full SSS-1 run when it is present.
+except in the last test, which reads the committed SSS-1 run when it is present.
 """
 
 import csv
@@ -124,7 +124,7 @@ def test_without_sim_results_the_committed_run_is_used_and_the_report_says_so(tm
     assert run_cli("--out", str(tmp_path / "out")) == 0
     data, _, md = read_report(tmp_path / "out")
     assert data["provenance"]["sim_is_default"] is True
-    assert "the committed full SSS-1 run, used by default because no --sim-results was given" in md
+    assert "the committed SSS-1 run, used by default because no --sim-results was given" in md
 
 
 def test_an_absent_committed_run_is_a_one_line_error(tmp_path, monkeypatch, capsys):
@@ -180,18 +180,36 @@ def test_simulate_calls_exudyn_mast_simulate_with_the_preset_and_reads_what_it_w
     assert Path(data["provenance"]["sim_folder"]).is_relative_to(tmp_path / "out")
 
 
-@pytest.mark.skipif(not (COMMITTED / "summary.json").is_file(), reason="committed SSS-1 run not present yet")
-def test_readme_quick_start_on_the_committed_sss1_run(tmp_path, sss1_solution):
-    """The README's first command: the embedded SSS-1 default against the committed full run."""
-    out = tmp_path / "out"
-    assert run_cli("--out", str(out)) == 0
+README = Path(__file__).resolve().parents[2] / "README.md"
+
+
+def readme_quick_start_first_command() -> list[str]:
+    """The arguments after ``exudyn-mast`` in the README's first Quick start line."""
+    text = README.read_text(encoding="utf-8")
+    block = text[text.index("## Quick start"):].split("```bash", 1)[1].split("```", 1)[0]
+    first = block.strip().splitlines()[0]
+    return first.split("exudyn-mast", 1)[1].split()
+
+
+def test_readme_quick_start_on_the_committed_sss1_run(tmp_path, sss1_solution, monkeypatch):
+    """The README's first command, as written there: the embedded SSS-1 default against the committed run."""
+    argv = readme_quick_start_first_command()
+    assert argv[:1] == ["table2"] and "--sim-results" not in argv and "--simulate" not in argv
+    monkeypatch.chdir(tmp_path)  # its --out is relative
+    assert main(argv) == 0
+    out = tmp_path / argv[argv.index("--out") + 1]
     data, _, md = read_report(out)
     summary = json.loads((COMMITTED / "summary.json").read_text())
     rows = {r["id"]: r for r in data["rows"]}
     assert rows["project_simulation"]["mean_N"] == summary["phase_b_mean_N"]
     assert rows["project_numerical"]["mean_N"] == sss1_solution.lanyard_tension_N
-    assert data["provenance"]["sim_is_default"] is True and "committed full SSS-1 run" in md
+    assert data["provenance"]["sim_is_default"] is True and "committed SSS-1 run" in md
     assert math.isfinite(data["phase_b_mean_from_history_N"])
+    # a run that stopped before phase C says so in the report, with its reason
+    stopped = bool(summary["failure"]) or not summary.get("phase_c_reached", True)
+    assert ("The run ended before phase C" in md) == stopped
+    if summary["failure"]:
+        assert summary["failure"] in md
 
 
 def test_sim_set_is_parsed_to_the_config_field_types_and_refused_without_simulate(tmp_path, sim_folder, capsys):
