@@ -26,9 +26,13 @@ PARAMETERS: dict[str, tuple[object, str]] = {
     "hinge_density_kg_per_m3": (2700.0, "ASSUMPTION: handbook density of aluminium alloy"),
     "hinge_width_m": (8.0e-3, "ASSUMPTION: hinge block 8 mm x 8 mm x h1, read off the photographs"),
     "hinge_depth_m": (8.0e-3, "ASSUMPTION: hinge block 8 mm x 8 mm x h1, read off the photographs"),
-    "diagonal_diameter_m": (0.3e-3, "ASSUMPTION: typical aramid diagonal cord of small masts"),
-    "diagonal_youngs_modulus_Pa": (112e9, "ASSUMPTION: aramid (Kevlar 49) fibre modulus"),
-    "diagonal_density_kg_per_m3": (1440.0, "ASSUMPTION: aramid (Kevlar 49) density"),
+    "diagonal_diameter_m": (0.3e-3, "ASSUMPTION: typical diagonal cord of small masts"),
+    "diagonal_youngs_modulus_Pa": (2e9, "ASSUMPTION: effective cord modulus of the order of a polymer (nylon) line, "
+                                        "so that k = EA/L0 = 0.88 kN/m lets the bays pass the diagonal lock and "
+                                        "deploy straight as the paper observes (Figure 19, Eq. (10)); a bare aramid "
+                                        "line (112 GPa) locks the bays at 52 deg: docs/simulation.md Section 4"),
+    "diagonal_density_kg_per_m3": (1440.0, "ASSUMPTION: polymer-fibre cord density (1.1-1.4 g/cm^3); the cable "
+                                           "mass is negligible"),
     "diagonal_pretension_N": (0.0, "ASSUMPTION: diagonals just taut in the deployed zone"),
     "top_plate_mass_kg": (0.05, "ASSUMPTION: small aluminium plate; the paper gives 0.8 kg for the whole mast"),
     "number_of_bays": (21, "paper Section 1: about 2 m long with t = 95 mm"),

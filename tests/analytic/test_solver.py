@@ -83,12 +83,22 @@ def test_compiled_root_brackets_a_root_of_the_reference_path(default):
 
 
 def test_stiff_diagonal_has_no_admissible_root_and_says_why():
+    """An aramid-stiff cable (0.3 mm, 112 GPa: k = 49 kN/m) cannot take the stretch of Eq. (10)."""
     with pytest.raises(NoRootError) as info:
-        solve(SSS1, diagonal="elastic")
+        solve(SSS1, diagonal="elastic", diagonal_stiffness_N_per_m=49193.0)
     message = str(info.value)
     assert "\n" not in message
     for word in ("diagonal=elastic", "scanned F_L in", "closest approach"):
         assert word in message
+
+
+def test_compliant_design_diagonal_has_a_root_between_the_free_reading_and_the_bound():
+    """With the preset's compliant cable (k = 0.88 kN/m) the elastic reading of Eq. (10) is admissible; the
+    taut segment-1/2 diagonals hold the zone back, so it needs more tension than diagonal=none, and no
+    honest reading exceeds the energy bound."""
+    free = solve(SSS1)
+    elastic = solve(SSS1, diagonal="elastic")
+    assert free.lanyard_tension_N < elastic.lanyard_tension_N < SSS1.energy_bound_N
 
 
 def test_bad_option_value():

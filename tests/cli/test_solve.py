@@ -70,7 +70,9 @@ def test_design_file_and_figures(tmp_path):
     (["--option", "twist_rule"], ["--option", "NAME=VALUE"]),
     (["--set", "coil_radius_m=-1"], ["coil_radius_m"]),
     (["--design", "/nonexistent/mast.toml"], ["does not exist"]),
-    (["--option", "diagonal=elastic"], ["no admissible lanyard tension", "scanned F_L in", "closest approach"]),
+    # an aramid-stiff diagonal (k = 49 kN/m): no admissible root (docs/analytic.md, Eq. (10))
+    (["--option", "diagonal=elastic", "--option", "diagonal_stiffness_N_per_m=49193"],
+     ["no admissible lanyard tension", "scanned F_L in", "closest approach"]),
 ])
 def test_errors_are_one_line_exit_2(args, words):
     proc = run(*args)

@@ -1,6 +1,7 @@
 """The smoke deployment (``--preset smoke``): phases found, tension positive, energy balance closed.
 
-One run is shared by the tests of this module (about a minute on one core).
+One run with the preset's (compliant) diagonals is shared by most tests of this module; one with
+aramid-stiff diagonals checks the lock (together about a minute on one core).
 """
 
 from __future__ import annotations
@@ -68,12 +69,40 @@ def test_results_folder_has_the_contract_columns(smoke, tmp_path):
     assert float(rows[1][1]) > 80.0
 
 
-def test_deployed_bays_stop_where_the_diagonals_go_taut(smoke):
-    """The bays leaving the transition zone keep the helical angle at which their lengthening diagonal
-    becomes taut on the uniform-helix path (geometry.diagonal_lock_angle_rad, 52.1 deg for SSS-1)."""
+#: a bare aramid diagonal (0.3 mm, 112 GPa: k = 49 kN/m), the stiff end of docs/simulation.md Section 4
+ARAMID_MODULUS_PA = 112e9
+
+
+@pytest.fixture(scope="module")
+def smoke_aramid():
+    design = load_preset("smoke").replace(diagonal_youngs_modulus_Pa=ARAMID_MODULUS_PA)
+    return simulate(design, SimulationConfig(**smoke_config_overrides()))
+
+
+def test_stiff_diagonals_stop_the_deployed_bays_where_they_go_taut(smoke_aramid):
+    """With aramid-stiff diagonals the bays leaving the transition zone keep the helical angle at which
+    their lengthening diagonal becomes taut on the uniform-helix path (geometry.diagonal_lock_angle_rad,
+    52.1 deg for SSS-1), and the mean tension stays well below the energy bound (energy kept in them)."""
     import math
 
     from exudyn_mast.geometry import diagonal_lock_angle_rad
 
+    s = smoke_aramid.summary
+    assert s["failure"] is None
+    lock = math.degrees(diagonal_lock_angle_rad(smoke_aramid.design))
+    assert s["top_hinge_angle_phase_b_deg"] == pytest.approx(lock, abs=3.0)
+    assert s["phase_b_mean_N"] < 0.8 * s["energy_bound_N"]
+    assert s["phase_b_mean_N"] == pytest.approx(s["phase_b_released_per_travel_N"], rel=ENERGY_TOLERANCE)
+
+
+def test_compliant_default_diagonals_let_the_bays_deploy_and_the_mean_approach_the_bound(smoke):
+    """With the preset's compliant diagonals (k = 0.88 kN/m) the bays pass the lock, and with almost no
+    dissipation the phase-B mean comes close to the energy bound (strain energy per bay / (t - h1))."""
+    import math
+
+    from exudyn_mast.geometry import diagonal_lock_angle_rad
+
+    s = smoke.summary
     lock = math.degrees(diagonal_lock_angle_rad(smoke.design))
-    assert smoke.summary["top_hinge_angle_phase_b_deg"] == pytest.approx(lock, abs=3.0)
+    assert s["top_hinge_angle_phase_b_deg"] < lock - 25.0
+    assert 0.9 * s["energy_bound_N"] < s["phase_b_mean_N"] <= s["energy_bound_N"]
