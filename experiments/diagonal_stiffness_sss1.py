@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import dataclasses
 import json
 import math
 import subprocess
@@ -34,8 +33,8 @@ from exudyn_mast.geometry import diagonal_lock_angle_rad  # noqa: E402
 MODULI = "1e9,2e9,5e9,1e10,2e10,5e10,1.12e11"
 
 
-def run_sweep(out: Path, bays: int, moduli: str) -> None:
-    subprocess.call([sys.executable, "-m", "exudyn_mast.cli", "sweep", "--simulate", "--preset", "sss1",
+def run_sweep(out: Path, bays: int, moduli: str) -> int:
+    return subprocess.call([sys.executable, "-m", "exudyn_mast.cli", "sweep", "--simulate", "--preset", "sss1",
                      "--set", f"number_of_bays={bays}", "--vary", f"diagonal_youngs_modulus_Pa={moduli}",
                      "--workers", "1", "--no-progress", "--out", str(out)], cwd=ROOT)
 
@@ -49,7 +48,7 @@ def table_rows(out: Path, bays: int) -> list[dict]:
                 continue
             s = json.loads(summary_path.read_text())
             modulus = float(r["diagonal_youngs_modulus_Pa"])
-            design = dataclasses.replace(sss1.design(), number_of_bays=bays, diagonal_youngs_modulus_Pa=modulus)
+            design = sss1.design().replace(number_of_bays=bays, diagonal_youngs_modulus_Pa=modulus)
             rows.append({
                 "diagonal_youngs_modulus_Pa": modulus,
                 "diagonal_stiffness_N_per_m": cable_stiffness_N_per_m(design, cable_rest_length_m(design)),
@@ -92,7 +91,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--moduli", default=MODULI, help="comma-separated cable moduli in Pa")
     args = ap.parse_args(argv)
     out = ROOT / "experiments" / "results" / f"diagonal_stiffness_{args.bays}bays"
-    run_sweep(out, args.bays, args.moduli)
+    rc = run_sweep(out, args.bays, args.moduli)
+    if rc:
+        return rc  # the sweep said why (e.g. a folder of another campaign); the tables are left as they are
     rows = table_rows(out, args.bays)
     if not rows:
         print("no finished runs", file=sys.stderr)

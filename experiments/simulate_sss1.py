@@ -6,7 +6,7 @@ writes ``<out>/tension_downsampled.csv`` (block means of the sampled tension, 0.
 
     python experiments/simulate_sss1.py                      # 21 bays -> experiments/results/sss1
     python experiments/simulate_sss1.py --bays 8 --elements-per-bay 8 --out experiments/results/sss1_conv/n8
-    python experiments/simulate_sss1.py --set diagonal_youngs_modulus_Pa=2e9 --out experiments/results/sss1_compliant_diagonals
+    python experiments/simulate_sss1.py --set diagonal_youngs_modulus_Pa=112e9 --out experiments/results/sss1_aramid_diagonals
 """
 
 from __future__ import annotations

@@ -2,9 +2,10 @@
 
 A post-step user function sees the converged state (Lagrange multipliers included) at the end of
 every accepted step; the lanyard power F v and the damper power are integrated by the trapezoidal rule
-over these states. (A pre-step function would not do: Exudyn calls it with the *end* time of the step
-to come but the state at its start, and at the start of a chunk that does not recompute accelerations
-the multipliers, so the tension, read 0.) Each state is recorded once; a repeated time is skipped.
+over these states. Exudyn also calls it once at the start of every chunk (``SolveDynamic`` call),
+before the multipliers are solved (the tension reads 0 there); that time was recorded at the end of
+the previous chunk, so a time already recorded is skipped. (A pre-step function would label states
+wrongly: Exudyn calls it with the *end* time of the step to come but the state at its start.)
 The state is read as whole coordinate vectors (fast), positions = reference + displacement of the
 node coordinates.
 """
@@ -62,7 +63,7 @@ class StepMonitor:
 
     def __call__(self, mbs, t: float) -> bool:
         if not self.active or (self.t_last is not None and t <= self.t_last + 1e-10):
-            return True  # inactive, or a state already recorded (chunk start, retried step)
+            return True  # inactive, or a time already recorded (the start of a chunk)
         import exudyn as exu
 
         q = mbs.systemData.GetODE2Coordinates()
@@ -70,7 +71,7 @@ class StepMonitor:
         tension = float(mbs.GetObjectOutput(self.model.slider, exu.OutputVariableType.ForceLocal)[2])
         p_now = self.damper_power(q, v)
         lp_now = tension * float(v[self.plate_z])
-        if self.t_last is not None and t > self.t_last:
+        if self.t_last is not None:
             dt = t - self.t_last
             self.dissipated_J += 0.5 * (self.p_last + p_now) * dt
             self.lanyard_work_J += 0.5 * (self.lanyard_power_last + lp_now) * dt
