@@ -7,6 +7,10 @@ through ``experiments/simulate_sss1.py`` (the project's command), and writes
 ``experiments/results/sss1/convergence/convergence.csv`` and ``.md``.
 
     python experiments/convergence_sss1.py [--bays 8] [--elements 4] [--step 0.002] [--cases base,mesh,step,coarse]
+
+The table lists every ``<case>_bays<N>_n<E>_h<h>`` folder there, each compared with the base case of its
+own bay count; the 21-bay cases were run with ``simulate_sss1.py --elements-per-bay 8`` / ``--step 0.001``
+(their base is the committed run, copied in with a SOURCE.md).
 """
 
 from __future__ import annotations
@@ -52,10 +56,11 @@ def main(argv: list[str] | None = None) -> int:
             w = csv.DictWriter(fh, fieldnames=list(rows[0]))
             w.writeheader()
             w.writerows(rows)
-        base = next((r for r in rows if r["case"].startswith("base")), None)
+        bases = {r["bays"]: r for r in rows if r["case"].startswith("base")}  # each bay count has its own base
         lines = ["| case | bays | N/bay | h (s) | phase-B min (N) | max (N) | mean (N) | mean vs base | period (s) | wall (s) |",
                  "|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
+            base = bases.get(r["bays"])
             rel = (f"{100 * (r['phase_b_mean_N'] / base['phase_b_mean_N'] - 1):+.2f} %"
                    if base and r["phase_b_mean_N"] and base["phase_b_mean_N"] else "")
             f = lambda v, p=3: "" if v is None else f"{v:.{p}f}"  # noqa: E731
