@@ -2,7 +2,7 @@
 the summary it read, provenance is stated, and bad input is a one-line error (exit 2).
 
 Simulation folders here are SYNTHETIC test input (tests/comparison/synthetic.py), not physics results,
-except in the last test, which reads the committed SSS-1 run when it is present.
+except in test_readme_quick_start_on_the_committed_sss1_run, which reads the committed SSS-1 run.
 """
 
 import csv
